@@ -1,0 +1,8 @@
+# Each exercises/exNN_name.cpp is one exercise of the handout: a short main composing
+# library pieces.
+file(GLOB DOFBOX_EXERCISES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ex*.cpp)
+foreach(src ${DOFBOX_EXERCISES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE dofbox::dofbox CLI11::CLI11 dofbox_warnings)
+endforeach()

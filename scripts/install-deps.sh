@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian package the DOF BOX II toolkit needs. Idempotent: packages
+# already present are skipped, and apt is only consulted when something is missing.
+set -euo pipefail
+
+packages=(
+  # build
+  build-essential cmake pkg-config git
+  # C++ libraries
+  libeigen3-dev libboost-dev libboost-system-dev libfmt-dev libcli11-dev
+  libmatio-dev libtomlplusplus-dev nlohmann-json3-dev
+  libmujoco-dev libqhull-dev
+  # tests and benchmarks
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (libFuzzer + sanitizers come with clang's runtime)
+  clang libclang-rt-14-dev
+  # plots and independent checks
+  python3 python3-numpy python3-scipy python3-matplotlib
+  octave octave-control
+  # terminal tests
+  socat
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
