@@ -1,0 +1,156 @@
+#pragma once
+// Transaction-level codec of the I2C-RS232 translator: turns one I2C register
+// transaction (address, register, n bytes) into the bytes sent on the serial port and
+// decodes the translator's reply. The dialect is a seam: exercises talk to
+// `TranslatorCodec`, and another translator (the lab's own) is one more subclass.
+// Frames byte by byte with worked examples: docs/protocol.md.
+//
+//   DevantechCodec - plain Devantech USB-I2C / USB-ISS I2C_AD1 (0x55) frames. Cannot
+//                    detect a corrupted byte nor tell NACK from absent.
+//   CheckedCodec   - default: the same framing plus a status byte in read replies and a
+//                    CRC-8/SMBUS over every request and every reply, the reply's CRC
+//                    chained to its request's, so NACK, absent module, corruption and
+//                    stale replies are all told apart.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dofbox {
+
+/// Devantech "I2C_AD1": read/write 1..n bytes of a device with a 1-byte register address.
+inline constexpr std::uint8_t kI2cAd1Command = 0x55;
+/// Largest payload of one transaction (Devantech's buffer limit is 60 data bytes).
+inline constexpr std::size_t kMaxTransactionBytes = 60;
+/// Largest 7-bit I2C address.
+inline constexpr std::uint8_t kMaxI2cAddress = 0x7f;
+
+enum class I2cDirection : std::uint8_t { write, read };
+
+/// Outcome of a transaction on the I2C bus.
+enum class I2cStatus : std::uint8_t {
+  ack,     ///< every byte acknowledged
+  nack,    ///< the module acknowledged its address but refused a register/data byte
+  absent,  ///< nobody acknowledged the address (module missing, unpowered, wrong address)
+};
+std::string_view to_string(I2cStatus status);
+
+/// One register transaction. Build with `I2cRequest::write` / `I2cRequest::read`.
+struct I2cRequest {
+  I2cDirection direction{I2cDirection::write};
+  std::uint8_t address{};          ///< 7-bit I2C address, 0x00..0x7f
+  std::uint8_t reg{};              ///< register (the module's internal address)
+  std::size_t length{};            ///< bytes written or read, 1..kMaxTransactionBytes
+  std::vector<std::uint8_t> data;  ///< payload of a write (size == length); empty for reads
+
+  static I2cRequest write(std::uint8_t address, std::uint8_t reg,
+                          std::span<const std::uint8_t> data);
+  static I2cRequest read(std::uint8_t address, std::uint8_t reg, std::size_t length);
+  bool operator==(const I2cRequest&) const = default;
+};
+
+/// Decoded reply: the bus status and, for an acknowledged read, `length` data bytes.
+struct I2cReply {
+  I2cStatus status{I2cStatus::ack};
+  std::vector<std::uint8_t> data;
+  bool operator==(const I2cReply&) const = default;
+};
+
+/// Result of looking for a request frame at the start of a device-side buffer.
+struct RequestParse {
+  enum class Kind {
+    incomplete,  ///< a valid frame may start here: wait for more bytes
+    frame,       ///< `request` was decoded from the first `consumed` bytes
+    garbage,     ///< no valid frame starts here: drop `consumed` bytes and look again
+  };
+  Kind kind{Kind::incomplete};
+  std::size_t consumed{};
+  I2cRequest request;
+  bool crc_failed{false};  ///< garbage because a complete frame failed its check
+};
+
+/// A translator dialect. Stateless; one object may serve many ports and threads.
+class TranslatorCodec {
+ public:
+  virtual ~TranslatorCodec() = default;
+
+  virtual std::string_view name() const = 0;
+  /// Whether a corrupted byte in a reply is always reported as a ProtocolError.
+  virtual bool detects_corruption() const = 0;
+
+  // --- PC side ---
+  /// The request frame. Throws RangeError for an address > 0x7f, a length of 0 or
+  /// more than kMaxTransactionBytes, or a write whose data size differs from length.
+  virtual std::vector<std::uint8_t> encode_request(const I2cRequest& request) const = 0;
+  /// Size of the frame encode_request returns.
+  virtual std::size_t request_size(const I2cRequest& request) const = 0;
+  /// Exact size of the reply the translator sends (fixed for a given request).
+  virtual std::size_t reply_size(const I2cRequest& request) const = 0;
+  /// Decodes a reply of exactly reply_size bytes. Throws ProtocolError (naming module
+  /// and register, not the port) for a wrong size, a bad CRC or an unknown status.
+  virtual I2cReply decode_reply(const I2cRequest& request,
+                                std::span<const std::uint8_t> reply) const = 0;
+
+  // --- translator (device) side ---
+  /// Looks for a request frame at the start of `buffer` (bytes as received).
+  virtual RequestParse parse_request(std::span<const std::uint8_t> buffer) const = 0;
+  /// The reply frame of `request` (for reads on ack, reply.data holds `length` bytes).
+  virtual std::vector<std::uint8_t> encode_reply(const I2cRequest& request,
+                                                 const I2cReply& reply) const = 0;
+};
+
+/// Plain Devantech USB-I2C / USB-ISS I2C_AD1 frames:
+///   write: 55 (addr<<1) reg n d0..dn-1  ->  1 status byte (nonzero = ACK, 0 = NACK)
+///   read:  55 (addr<<1)|1 reg n         ->  n data bytes (no status)
+/// A NACKed read returns n bytes of 0xff (the idle bus level): indistinguishable from
+/// data. Corruption is undetectable. A NACKed write decodes as I2cStatus::nack.
+class DevantechCodec final : public TranslatorCodec {
+ public:
+  std::string_view name() const override { return "devantech"; }
+  bool detects_corruption() const override { return false; }
+  std::vector<std::uint8_t> encode_request(const I2cRequest& request) const override;
+  std::size_t request_size(const I2cRequest& request) const override;
+  std::size_t reply_size(const I2cRequest& request) const override;
+  I2cReply decode_reply(const I2cRequest& request,
+                        std::span<const std::uint8_t> reply) const override;
+  RequestParse parse_request(std::span<const std::uint8_t> buffer) const override;
+  std::vector<std::uint8_t> encode_reply(const I2cRequest& request,
+                                         const I2cReply& reply) const override;
+};
+
+/// Status byte values of the checked dialect (all nonzero: an all-zero reply is invalid).
+inline constexpr std::uint8_t kCheckedStatusAck = 0x01;
+inline constexpr std::uint8_t kCheckedStatusNack = 0x02;
+inline constexpr std::uint8_t kCheckedStatusAbsent = 0x03;
+
+/// Checked dialect (default):
+///   write: 55 (addr<<1) reg n d0..dn-1 C  ->  S R
+///   read:  55 (addr<<1)|1 reg n C         ->  S d0..dn-1 R   (data 00 unless S = ACK)
+/// C = CRC-8/SMBUS of the request bytes before it; R = CRC-8/SMBUS of the reply bytes
+/// before it, started from C (as if the reply body followed the request body), so a
+/// reply to another request fails its check. S: 01 ACK, 02 NACK, 03 absent.
+class CheckedCodec final : public TranslatorCodec {
+ public:
+  std::string_view name() const override { return "checked"; }
+  bool detects_corruption() const override { return true; }
+  std::vector<std::uint8_t> encode_request(const I2cRequest& request) const override;
+  std::size_t request_size(const I2cRequest& request) const override;
+  std::size_t reply_size(const I2cRequest& request) const override;
+  I2cReply decode_reply(const I2cRequest& request,
+                        std::span<const std::uint8_t> reply) const override;
+  RequestParse parse_request(std::span<const std::uint8_t> buffer) const override;
+  std::vector<std::uint8_t> encode_reply(const I2cRequest& request,
+                                         const I2cReply& reply) const override;
+};
+
+/// CRC-8/SMBUS (the SMBus PEC): polynomial x^8+x^2+x+1 (0x07), no reflection, no final
+/// xor, check value crc8("123456789") = 0xf4. `init` continues an earlier CRC.
+std::uint8_t crc8(std::span<const std::uint8_t> bytes, std::uint8_t init = 0x00);
+
+/// "checked" or "devantech"; throws RangeError naming the known dialects otherwise.
+std::unique_ptr<TranslatorCodec> make_codec(std::string_view dialect);
+
+}  // namespace dofbox
