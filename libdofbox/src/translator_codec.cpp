@@ -180,14 +180,23 @@ std::vector<std::uint8_t> DevantechCodec::encode_reply(const I2cRequest& request
 
 // ---------------------------------------------------------------- Checked
 
+// Checked request: the Devantech header, its CRC H, then (writes) the data and C, the
+// CRC of header + data (= the CRC of the data started from H). H protects the fields
+// that fix the frame's length (R/W bit, n): without it a flipped length could make a
+// shorter frame whose last byte happens to match (1 in 256).
 std::vector<std::uint8_t> CheckedCodec::encode_request(const I2cRequest& request) const {
-  std::vector<std::uint8_t> frame = devantech_body(request);
+  const std::vector<std::uint8_t> body = devantech_body(request);
+  std::vector<std::uint8_t> frame(body.begin(), body.begin() + 4);
   frame.push_back(crc8(frame));
+  if (request.direction == I2cDirection::write) {
+    frame.insert(frame.end(), body.begin() + 4, body.end());
+    frame.push_back(crc8(body));
+  }
   return frame;
 }
 
 std::size_t CheckedCodec::request_size(const I2cRequest& request) const {
-  return body_size(request) + 1;
+  return request.direction == I2cDirection::write ? 5 + request.length + 1 : 5;
 }
 
 std::size_t CheckedCodec::reply_size(const I2cRequest& request) const {
@@ -226,13 +235,20 @@ RequestParse CheckedCodec::parse_request(std::span<const std::uint8_t> buffer) c
   const std::size_t size = parse_header(buffer, out.request);
   if (size == kNeedMore) return out;
   if (size == 0) return garbage();
-  if (buffer.size() < size + 1) return out;
-  if (crc8(buffer.first(size)) != buffer[size]) return garbage(/*crc_failed=*/true);
-  if (out.request.direction == I2cDirection::write) {
-    out.request.data.assign(buffer.begin() + 4, buffer.begin() + static_cast<std::ptrdiff_t>(size));
+  if (buffer.size() < 5) return out;
+  if (crc8(buffer.first(4)) != buffer[4]) return garbage(/*crc_failed=*/true);
+  if (out.request.direction == I2cDirection::read) {
+    out.kind = RequestParse::Kind::frame;
+    out.consumed = 5;
+    return out;
   }
+  const std::size_t n = out.request.length;
+  if (buffer.size() < 5 + n + 1) return out;
+  const auto data = buffer.subspan(5, n);
+  if (crc8(data, buffer[4]) != buffer[5 + n]) return garbage(/*crc_failed=*/true);
+  out.request.data.assign(data.begin(), data.end());
   out.kind = RequestParse::Kind::frame;
-  out.consumed = size + 1;
+  out.consumed = 5 + n + 1;
   return out;
 }
 

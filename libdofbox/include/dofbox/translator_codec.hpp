@@ -127,11 +127,13 @@ inline constexpr std::uint8_t kCheckedStatusNack = 0x02;
 inline constexpr std::uint8_t kCheckedStatusAbsent = 0x03;
 
 /// Checked dialect (default):
-///   write: 55 (addr<<1) reg n d0..dn-1 C  ->  S R
-///   read:  55 (addr<<1)|1 reg n C         ->  S d0..dn-1 R   (data 00 unless S = ACK)
-/// C = CRC-8/SMBUS of the request bytes before it; R = CRC-8/SMBUS of the reply bytes
-/// before it, started from C (as if the reply body followed the request body), so a
-/// reply to another request fails its check. S: 01 ACK, 02 NACK, 03 absent.
+///   write: 55 (addr<<1) reg n H d0..dn-1 C  ->  S R          (2-byte write: 8 out, 2 back)
+///   read:  55 (addr<<1)|1 reg n H           ->  S d0..dn-1 R (2-byte read: 5 out, 4 back)
+/// H = CRC-8/SMBUS of the 4 header bytes (guards the length-defining R/W bit and n);
+/// C = CRC-8/SMBUS of header + data (H skipped). R = CRC-8/SMBUS of the reply bytes
+/// before it, started from the request's last CRC (C, or H for a read): the CRC of
+/// header + data + reply body, so a reply to another request fails its check.
+/// S: 01 ACK, 02 NACK, 03 absent; read data are 00 unless S = ACK.
 class CheckedCodec final : public TranslatorCodec {
  public:
   std::string_view name() const override { return "checked"; }
