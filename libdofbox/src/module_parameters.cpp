@@ -52,6 +52,8 @@ ModuleParameters load_module_parameters(const std::filesystem::path& path) {
   p.potentiometer.adc_bits = pot.integer("adc_bits", 6, 16);
   p.potentiometer.electrical_travel_rad = pot.number("electrical_travel_rad", 3.2, 6.3);
   p.potentiometer.noise_rms_counts = pot.number("noise_rms_counts", 0.0, 100.0);
+  // potentiometer.pot_offset_rad is not a file key: it stays 0 for the nominal module
+  // and is drawn per module by draw_module_variation().
   pot.finish();
 
   DataTable current = root.table("current_sense");

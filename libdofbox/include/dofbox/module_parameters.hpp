@@ -33,6 +33,10 @@ struct PotentiometerParameters {    // on the output shaft; handout silent: assu
   std::int64_t adc_bits{};
   double electrical_travel_rad{};   // angle spanned by the full ADC range
   double noise_rms_counts{};
+  /// Mounting offset of this module's pot [rad]: the pot reads output angle + offset.
+  /// Not a key of data/module.toml (the nominal module has 0); draw_module_variation()
+  /// draws it from variation.pot_offset_sd_rad.
+  double pot_offset_rad{};
 };
 
 struct CurrentSenseParameters {     // handout silent: assumptions

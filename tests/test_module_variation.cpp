@@ -1,0 +1,94 @@
+// draw_module_variation: deterministic, physical, spread as data/module.toml says.
+#include "dofbox/module_variation.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "dofbox/errors.hpp"
+#include "dofbox/module_parameters.hpp"
+
+namespace dofbox {
+namespace {
+
+const ModuleParameters& nominal() {
+  static const ModuleParameters p = nominal_module_parameters();
+  return p;
+}
+
+TEST(ModuleVariation, SameSeedSameModule) {
+  const ModuleParameters a = draw_module_variation(nominal(), 1234);
+  const ModuleParameters b = draw_module_variation(nominal(), 1234);
+  EXPECT_EQ(a.reducer.coulomb_friction_Nm, b.reducer.coulomb_friction_Nm);
+  EXPECT_EQ(a.reducer.static_friction_Nm, b.reducer.static_friction_Nm);
+  EXPECT_EQ(a.reducer.backlash_rad, b.reducer.backlash_rad);
+  EXPECT_EQ(a.reducer.mesh_efficiency, b.reducer.mesh_efficiency);
+  EXPECT_EQ(a.potentiometer.pot_offset_rad, b.potentiometer.pot_offset_rad);
+}
+
+TEST(ModuleVariation, DifferentSeedsDiffer) {
+  const ModuleParameters a = draw_module_variation(nominal(), 1);
+  const ModuleParameters b = draw_module_variation(nominal(), 2);
+  EXPECT_NE(a.reducer.coulomb_friction_Nm, b.reducer.coulomb_friction_Nm);
+  EXPECT_NE(a.reducer.backlash_rad, b.reducer.backlash_rad);
+  EXPECT_NE(a.reducer.mesh_efficiency, b.reducer.mesh_efficiency);
+  EXPECT_NE(a.potentiometer.pot_offset_rad, b.potentiometer.pot_offset_rad);
+}
+
+TEST(ModuleVariation, OnlyTheVariedFieldsChange) {
+  const ModuleParameters a = draw_module_variation(nominal(), 9);
+  EXPECT_EQ(a.motor.resistance_ohm, nominal().motor.resistance_ohm);
+  EXPECT_EQ(a.reducer.ratio, nominal().reducer.ratio);
+  EXPECT_EQ(a.reducer.viscous_friction_Nm_s_per_rad, nominal().reducer.viscous_friction_Nm_s_per_rad);
+  EXPECT_EQ(a.potentiometer.adc_bits, nominal().potentiometer.adc_bits);
+  // Static and dynamic friction are scaled together.
+  EXPECT_NEAR(a.reducer.static_friction_Nm / a.reducer.coulomb_friction_Nm,
+              0.65e-3 / 0.45e-3, 1e-12);
+}
+
+TEST(ModuleVariation, StaysPhysicalAndSpreadsAsSpecified) {
+  const int n = 4000;
+  double sf = 0, sf2 = 0, se = 0, se2 = 0, so = 0, so2 = 0, sb = 0, sb2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const ModuleParameters m = draw_module_variation(nominal(), static_cast<std::uint64_t>(i));
+    ASSERT_GT(m.reducer.coulomb_friction_Nm, 0.0);
+    ASSERT_GE(m.reducer.static_friction_Nm, m.reducer.coulomb_friction_Nm);
+    ASSERT_GT(m.reducer.mesh_efficiency, 0.3);
+    ASSERT_LT(m.reducer.mesh_efficiency, 0.98);
+    ASSERT_GT(m.reducer.backlash_rad, 0.0);
+    const double f = m.reducer.coulomb_friction_Nm / nominal().reducer.coulomb_friction_Nm;
+    const double bl = m.reducer.backlash_rad / nominal().reducer.backlash_rad;
+    sf += f, sf2 += f * f;
+    sb += bl, sb2 += bl * bl;
+    se += m.reducer.mesh_efficiency, se2 += m.reducer.mesh_efficiency * m.reducer.mesh_efficiency;
+    so += m.potentiometer.pot_offset_rad, so2 += m.potentiometer.pot_offset_rad * m.potentiometer.pot_offset_rad;
+  }
+  auto sd = [n](double s, double s2) { return std::sqrt((s2 - s * s / n) / (n - 1)); };
+  EXPECT_NEAR(sf / n, 1.0, 0.02);
+  EXPECT_NEAR(sd(sf, sf2), 0.20, 0.02);  // friction_relative_sd
+  EXPECT_NEAR(sb / n, 1.0, 0.03);
+  EXPECT_NEAR(sd(sb, sb2), 0.30, 0.03);  // backlash_relative_sd (slightly truncated)
+  EXPECT_NEAR(se / n, 0.80, 0.003);
+  EXPECT_NEAR(sd(se, se2), 0.03, 0.003);  // mesh_efficiency_sd
+  EXPECT_NEAR(so / n, 0.0, 0.002);
+  EXPECT_NEAR(sd(so, so2), 0.026, 0.0026);  // pot_offset_sd_rad
+}
+
+TEST(ModuleVariation, ZeroSpreadGivesTheNominal) {
+  ModuleParameters p = nominal();
+  p.variation = VariationParameters{};
+  const ModuleParameters m = draw_module_variation(p, 77);
+  EXPECT_EQ(m.reducer.coulomb_friction_Nm, p.reducer.coulomb_friction_Nm);
+  EXPECT_EQ(m.reducer.backlash_rad, p.reducer.backlash_rad);
+  EXPECT_EQ(m.reducer.mesh_efficiency, p.reducer.mesh_efficiency);
+  EXPECT_EQ(m.potentiometer.pot_offset_rad, 0.0);
+}
+
+TEST(ModuleVariation, RejectsNegativeSpread) {
+  ModuleParameters p = nominal();
+  p.variation.backlash_relative_sd = -0.1;
+  EXPECT_THROW(draw_module_variation(p, 1), RangeError);
+}
+
+}  // namespace
+}  // namespace dofbox
