@@ -29,6 +29,7 @@ void ModulePlant::update_load_cache() {
   J_eq_back_ = J_m_ + J_o_ / (k_back_ * r_);
   impact_den_fwd_ = inv_r_ * inv_J_m_ + k_fwd_ * inv_J_o_;
   impact_den_back_ = inv_r_ * inv_J_m_ + k_back_ * inv_J_o_;
+  cached_dt_ = -1.0;  // the step constants depend on the load
   const double motor_at_output = r_ * r_ * J_m_;
   output_share_ = motor_at_output / (motor_at_output + J_o_);
   has_obstacle_ = load_.obstacle().has_value();
@@ -41,6 +42,17 @@ void ModulePlant::update_load_cache() {
   }
 }
 
+void ModulePlant::update_step_cache(double dt, double damping) {
+  cached_dt_ = dt;
+  cached_damping_ = damping;
+  inv_dt_ = 1.0 / dt;
+  inv_a_fwd_ = 1.0 / (J_eq_fwd_ * inv_dt_ + damping);
+  inv_a_back_ = 1.0 / (J_eq_back_ * inv_dt_ + damping);
+  inv_a_free_ = 1.0 / (J_m_ * inv_dt_ + damping);
+  inv_k_fwd_ = 1.0 / k_fwd_;
+  inv_k_back_ = 1.0 / k_back_;
+}
+
 void ModulePlant::step(double dt, double voltage_V) {
   if (!(dt > 0.0 && dt <= kMaxStep_s)) {
     throw RangeError(fmt::format("ModulePlant::step: dt_s = {} must be in (0, {}]", dt, kMaxStep_s));
@@ -51,9 +63,11 @@ void ModulePlant::step(double dt, double voltage_V) {
   }
   const MotorStepTorque torque = motor_.begin_step(dt, voltage_V);
   const double damping = torque.damping_Nm_s_per_rad + viscous_;
+  if (dt != cached_dt_ || damping != cached_damping_) update_step_cache(dt, damping);
   const double load_torque = load_.torque_Nm(theta_o_);
-  if (contact_ == 0 || !engaged_step(dt, torque.drive_Nm, damping, load_torque)) {
-    free_step(dt, torque.drive_Nm, damping, load_torque);
+  drive_ = torque.drive_Nm;
+  if (contact_ == 0 || !engaged_step(dt, torque.drive_Nm, load_torque)) {
+    free_step(dt, torque.drive_Nm, load_torque);
   }
   motor_.finish_step(omega_m_);
   time_s_ += dt;
@@ -61,8 +75,8 @@ void ModulePlant::step(double dt, double voltage_V) {
 
 // The two sides in contact at flank c move as one body; returns false (and leaves
 // the state untouched) when they separate during this step.
-bool ModulePlant::engaged_step(double dt, double drive, double damping, double load_torque) {
-  const double inv_dt = 1.0 / dt;
+bool ModulePlant::engaged_step(double dt, double drive, double load_torque) {
+  const double inv_dt = inv_dt_;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const int c = contact_;
     const double wm0 = r_ * omega_o_;  // in contact, omega_m = r omega_o
@@ -71,23 +85,21 @@ bool ModulePlant::engaged_step(double dt, double drive, double damping, double l
     // The motor drives (k = r mu) when c w1 > 0, the load drives (k = r/mu) when
     // c w1 < 0; if neither is consistent the mesh holds: w1 = 0.
     double w1 = 0.0;
-    double k = r_;
+    double inv_k = inv_r_;
     bool stuck = true;
     {
-      const double a = J_eq_fwd_ * inv_dt + damping;
-      const double b = J_eq_fwd_ * wm0 * inv_dt + drive + load_torque / k_fwd_;
-      const FrictionStep f = reducer_.resolve_friction(a, b, stuck_);
+      const double b = J_eq_fwd_ * wm0 * inv_dt + drive + load_torque * inv_k_fwd_;
+      const FrictionStep f = reducer_.resolve_friction_inv(inv_a_fwd_, b, stuck_);
       if (c * f.velocity_rad_s > 0.0) {
         w1 = f.velocity_rad_s;
-        k = k_fwd_;
+        inv_k = inv_k_fwd_;
         stuck = false;
       } else {
-        const double ab = J_eq_back_ * inv_dt + damping;
-        const double bb = J_eq_back_ * wm0 * inv_dt + drive + load_torque / k_back_;
-        const FrictionStep g = reducer_.resolve_friction(ab, bb, stuck_);
+        const double bb = J_eq_back_ * wm0 * inv_dt + drive + load_torque * inv_k_back_;
+        const FrictionStep g = reducer_.resolve_friction_inv(inv_a_back_, bb, stuck_);
         if (c * g.velocity_rad_s < 0.0) {
           w1 = g.velocity_rad_s;
-          k = k_back_;
+          inv_k = inv_k_back_;
           stuck = false;
         }
       }
@@ -100,7 +112,7 @@ bool ModulePlant::engaged_step(double dt, double drive, double damping, double l
       // The body would move into the stop, so it stays, unless the motor side on its
       // own leaves the flank (pulls back, or coasts on into the gap when the output
       // led into the stop): then a free step handles both sides.
-      if (motor_leaves_flank(dt, drive, damping, c)) {
+      if (motor_leaves_flank(c)) {
         contact_ = 0;
         return false;
       }
@@ -113,7 +125,7 @@ bool ModulePlant::engaged_step(double dt, double drive, double damping, double l
     }
 
     // Mesh torque from the output's equation; a contact can only push.
-    const double mesh_in = (J_o_ * (wo1 - omega_o_) * inv_dt - load_torque) / k;
+    const double mesh_in = (J_o_ * (wo1 - omega_o_) * inv_dt - load_torque) * inv_k;
     if (c * mesh_in < 0.0) {
       if (half_backlash_ == 0.0 && attempt == 0) {
         contact_ = -c;  // no backlash: the other flank takes over at once
@@ -132,7 +144,7 @@ bool ModulePlant::engaged_step(double dt, double drive, double damping, double l
       // The output reaches the stop during this step (inelastic).
       theta_o_ = obstacle_angle_;
       omega_o_ = 0.0;
-      if (c != obstacle_dir_ && w1 * c < 0.0 && motor_leaves_flank(dt, drive, damping, c)) {
+      if (c != obstacle_dir_ && w1 * c < 0.0 && motor_leaves_flank(c)) {
         // The output led into the stop: the motor side coasts on into the gap.
         contact_ = 0;
         theta_m_ = theta_m_old + dt * w1;
@@ -152,18 +164,15 @@ bool ModulePlant::engaged_step(double dt, double drive, double damping, double l
 }
 
 // Whether the motor side, on its own over this step, moves away from flank c.
-bool ModulePlant::motor_leaves_flank(double dt, double drive, double damping, int c) const {
-  const double a = J_m_ / dt + damping;
-  const double b = J_m_ * omega_m_ / dt + drive;
-  return c * reducer_.resolve_friction(a, b, stuck_).velocity_rad_s < 0.0;
+bool ModulePlant::motor_leaves_flank(int c) const {
+  const double b = J_m_ * omega_m_ * inv_dt_ + drive_;
+  return c * reducer_.resolve_friction_inv(inv_a_free_, b, stuck_).velocity_rad_s < 0.0;
 }
 
-void ModulePlant::free_step(double dt, double drive, double damping, double load_torque) {
-  const double inv_dt = 1.0 / dt;
+void ModulePlant::free_step(double dt, double drive, double load_torque) {
   // Each side on its own.
-  const double a = J_m_ * inv_dt + damping;
-  const double b = J_m_ * omega_m_ * inv_dt + drive;
-  const FrictionStep f = reducer_.resolve_friction(a, b, stuck_);
+  const double b = J_m_ * omega_m_ * inv_dt_ + drive;
+  const FrictionStep f = reducer_.resolve_friction_inv(inv_a_free_, b, stuck_);
   double wm = f.velocity_rad_s;
   bool stuck = f.stuck;
   double wo = omega_o_ + dt * load_torque * inv_J_o_;

@@ -42,11 +42,4 @@ Reducer::Reducer(const ReducerParameters& p)
   backward_ratio_ = ratio_ / efficiency_;
 }
 
-FrictionStep Reducer::resolve_friction(double a, double b, bool was_stuck) const {
-  const double threshold = was_stuck ? static_Nm_ : coulomb_Nm_;
-  if (std::abs(b) <= threshold) return FrictionStep{0.0, b, true};
-  const double f = std::copysign(coulomb_Nm_, b);
-  return FrictionStep{(b - f) / a, f, false};
-}
-
 }  // namespace dofbox

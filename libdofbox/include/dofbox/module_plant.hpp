@@ -89,9 +89,10 @@ class ModulePlant {
 
  private:
   void update_load_cache();
-  bool engaged_step(double dt, double drive, double damping, double load_torque);
-  void free_step(double dt, double drive, double damping, double load_torque);
-  bool motor_leaves_flank(double dt, double drive, double damping, int c) const;
+  void update_step_cache(double dt, double damping);
+  bool engaged_step(double dt, double drive, double load_torque);
+  void free_step(double dt, double drive, double load_torque);
+  bool motor_leaves_flank(int c) const;
   void clamp_gap();
 
   DcMotor motor_;
@@ -115,6 +116,17 @@ class ModulePlant {
   double impact_den_fwd_{};   // 1/(r J_m) + r mu / J_o
   double impact_den_back_{};  // 1/(r J_m) + r / (mu J_o)
   double output_share_{};     // fraction of a penetration the output side takes back
+  // Per-(dt, damping) constants (update_step_cache): inverses of the implicit
+  // velocity equations' left-hand sides a = J/dt + damping.
+  double cached_dt_{-1.0};
+  double cached_damping_{-1.0};
+  double inv_dt_{};
+  double inv_a_fwd_{};
+  double inv_a_back_{};
+  double inv_a_free_{};
+  double inv_k_fwd_{};
+  double inv_k_back_{};
+  double drive_{};  // motor drive torque of the step in progress [N m]
   bool has_obstacle_{};
   double obstacle_angle_{};
   int obstacle_dir_{};

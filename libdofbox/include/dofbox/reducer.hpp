@@ -95,7 +95,16 @@ class Reducer {
   /// sliding it stops as soon as |b| <= dynamic friction (the friction impulse of the
   /// step can stop it). Otherwise F = dynamic friction * sign(b). Never overshoots
   /// through zero, so it is stable for any dt.
-  FrictionStep resolve_friction(double a, double b, bool was_stuck) const;
+  FrictionStep resolve_friction(double a, double b, bool was_stuck) const {
+    return resolve_friction_inv(1.0 / a, b, was_stuck);
+  }
+  /// resolve_friction() with 1/a given, for callers that cache it (no division).
+  FrictionStep resolve_friction_inv(double inv_a, double b, bool was_stuck) const {
+    const double threshold = was_stuck ? static_Nm_ : coulomb_Nm_;
+    if (b <= threshold && b >= -threshold) return FrictionStep{0.0, b, true};
+    const double f = b > 0.0 ? coulomb_Nm_ : -coulomb_Nm_;
+    return FrictionStep{(b - f) * inv_a, f, false};
+  }
 
   // --- backlash -----------------------------------------------------------------------
   /// gap = theta_motor / r - theta_out [rad at the output].
