@@ -82,8 +82,11 @@ int main(int argc, char** argv) {
     return u;
   };
   const Result worst = report("bang-bang, 0.3 N m bar + obstacle", run(p, bar, seconds, substeps, bang2));
-  fmt::print("a six-module robot at {} substeps/tick: ~{:.0f}x real time for the plants alone "
-             "(target: the whole closed loop > 2000x)\n",
-             substeps, worst.real_time_factor / 6.0);
+  // A closed-loop module sim must run > 2000x real time: per 264 Hz tick that leaves
+  // (1/264 s)/2000 = 1.89 us for the plant's substeps, the firmware and the bus.
+  const double budget_us = 1e6 * p.tick_period_s() / 2000.0;
+  const double plant_us = 1e6 * substeps / worst.substeps_per_s;
+  fmt::print("2000x budget per tick: {:.2f} us; the plant's {} substeps take {:.2f} us ({:.0f} %)\n",
+             budget_us, substeps, plant_us, 100.0 * plant_us / budget_us);
   return 0;
 }
