@@ -1,0 +1,19 @@
+function fig = dofbox_figure(width_px, height_px)
+% DOFBOX_FIGURE  An invisible figure for writing PNGs, also without a display.
+% Headless Octave has no qt/fltk toolkit; it then uses gnuplot (Debian packages
+% gnuplot-nox and fonts-freefont-otf). MATLAB: a plain invisible figure.
+  if nargin < 1, width_px = 960; end
+  if nargin < 2, height_px = 720; end
+  if exist('OCTAVE_VERSION', 'builtin')
+    toolkits = available_graphics_toolkits();
+    if isempty(toolkits)
+      error(['dofbox_figure: Octave has no graphics toolkit here (no display): install ' ...
+             'gnuplot-nox and fonts-freefont-otf (sudo apt-get install gnuplot-nox fonts-freefont-otf)']);
+    end
+    if ~any(strcmp(toolkits, graphics_toolkit()))
+      graphics_toolkit(toolkits{1});
+    end
+    warning('off', 'Octave:gnuplot-graphics');
+  end
+  fig = figure('visible', 'off', 'position', [0 0 width_px height_px]);
+end
