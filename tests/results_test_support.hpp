@@ -132,7 +132,7 @@ inline constexpr const char* kOctaveMissing =
 /// `octave --no-gui --quiet --eval <code>`, with the exit-time
 /// "error: ignoring const execution_exception" line of Octave 7 removed from the output.
 inline CommandResult run_octave(const std::string& code) {
-  CommandResult r = run_command("octave --no-gui --quiet --norc --no-window-system --eval " +
+  CommandResult r = run_command("octave --no-gui --quiet --norc --eval " +
                                 shell_quote(code) + " </dev/null");
   std::string cleaned;
   for (const std::string& line : split(r.output, '\n')) {
