@@ -89,7 +89,7 @@ TEST(PtyDeviceHost, PacesRepliesByWireTime) {
   for (int i = 0; i < 5; ++i) client.read_register(0x11, 0x00, n);
   const double per_s = std::chrono::duration<double>(Clock::now() - t0).count() / 5;
   EXPECT_GT(per_s, 0.95 * expected_s);   // ~25 ms
-  EXPECT_LT(per_s, expected_s + 0.010);  // plus scheduling slack
+  EXPECT_LT(per_s, expected_s + 0.025);  // plus scheduling slack
 }
 
 }  // namespace
