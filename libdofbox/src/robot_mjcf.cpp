@@ -182,7 +182,8 @@ std::string robot_mjcf(const RobotDescription& robot, const ModuleParameters& mo
                                          num(options.contact_damping_ratio));
   out += fmt::format("<mujoco model=\"{}\">\n", robot.name);
   out += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
-  out += fmt::format("  <option timestep=\"{}\" gravity=\"0 0 -9.81\"/>\n", num(dt));
+  // Full precision: the 264 Hz tick must land on a step boundary.
+  out += fmt::format("  <option timestep=\"{:.17g}\" gravity=\"0 0 -9.81\"/>\n", dt);
   out += "  <size njmax=\"1000\" nconmax=\"300\"/>\n";
   out += "  <default>\n";
   out += fmt::format(
@@ -221,7 +222,7 @@ std::string robot_mjcf(const RobotDescription& robot, const ModuleParameters& mo
                        num(p.mass_kg), vec(i));
     out += fmt::format(
         "      <geom name=\"payload\" type=\"mesh\" mesh=\"payload_mesh\" contype=\"2\" "
-        "conaffinity=\"3\" condim=\"3\" friction=\"{} 0.005 0.0001\" solref=\"{}\"/>\n",
+        "conaffinity=\"3\" condim=\"3\" priority=\"1\" friction=\"{} 0.005 0.0001\" solref=\"{}\"/>\n",
         num(p.friction), solref);
     out += "    </body>\n";
   }

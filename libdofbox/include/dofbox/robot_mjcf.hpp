@@ -23,7 +23,7 @@
 //     torque limit. Actuator i drives module i of the description.
 //   * payload (optional): body `payload` with a free joint and an 8-vertex convex mesh
 //     box (facts.md: box-box contact gave phantom deep contacts), explicit mass and
-//     uniform-box inertia.
+//     uniform-box inertia; its geom has priority 1 so its friction rules its contacts.
 #include <optional>
 #include <string>
 
@@ -38,9 +38,9 @@ struct PayloadOptions {
   double mass_kg{0.2};
   Eigen::Vector3d size_m{0.10, 0.10, 0.06};   // full edge lengths x, y, z
   Eigen::Vector2d centre_xy_m{0.8, 0.0};      // rests on the floor at this x, y
-  /// Sliding friction coefficient of the payload's geom. MuJoCo uses the larger of the two
-  /// geoms' coefficients, so payload-floor friction is max(this, floor_friction).
-  double friction{0.3};
+  /// Sliding friction coefficient of every contact of the payload (floor and robot): the
+  /// payload geom has priority 1, so MuJoCo takes its friction, not the larger of the two.
+  double friction{0.6};
 };
 
 struct MjcfOptions {
