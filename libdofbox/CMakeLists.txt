@@ -10,5 +10,5 @@ target_compile_definitions(dofbox PUBLIC
   DOFBOX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dofbox
   PUBLIC Eigen3::Eigen Boost::system fmt::fmt tomlplusplus::tomlplusplus
-         nlohmann_json::nlohmann_json Threads::Threads PkgConfig::MATIO ${MUJOCO_LIBRARY} util
+         nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads PkgConfig::MATIO ${MUJOCO_LIBRARY} util
   PRIVATE dofbox_warnings)

@@ -25,7 +25,10 @@ std::string shipped_text() {
 
 // Writes a variant of the shipped file and returns the loader's error message.
 std::string error_for(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / "dofbox_module_test.toml";
+  // One file per test: ctest runs tests in parallel processes.
+  const auto path = std::filesystem::temp_directory_path() /
+                    (std::string("dofbox_module_test_") +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
   {
     std::ofstream out(path);
     out << text;
@@ -78,7 +81,7 @@ TEST(ModuleParameters, RejectsUnknownKeyWithFileAndLine) {
   std::string text = shipped_text();
   text.replace(text.find("[encoder]"), 9, "[encoder]\ncounts_per_turn = 16");
   const std::string message = error_for(text);
-  EXPECT_THAT(message, HasSubstr("dofbox_module_test.toml:"));
+  EXPECT_THAT(message, HasSubstr("RejectsUnknownKeyWithFileAndLine.toml:"));
   EXPECT_THAT(message, HasSubstr("unknown key 'encoder.counts_per_turn'"));
 }
 

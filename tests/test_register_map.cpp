@@ -25,7 +25,10 @@ std::string read_text(const std::filesystem::path& path) {
 }
 
 std::string error_for(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / "dofbox_registers_test.toml";
+  // One file per test: ctest runs tests in parallel processes.
+  const auto path = std::filesystem::temp_directory_path() /
+                    (std::string("dofbox_registers_test_") +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
   {
     std::ofstream out(path);
     out << text;
@@ -128,7 +131,7 @@ TEST(RegisterMap, LoaderRejectsOverlapDuplicatesAndBadLimits) {
   EXPECT_THAT(error_for(std::string(one_register) + one_register), HasSubstr("duplicate register name 'mode'"));
   std::string wide = one_register;
   wide.replace(wide.find("max = 3"), 7, "max = 300");
-  EXPECT_THAT(error_for(wide), HasSubstr("dofbox_registers_test.toml:11: 'register[0].max' = 300 is out of range [0, 255]"));
+  EXPECT_THAT(error_for(wide), HasSubstr(".toml:11: 'register[0].max' = 300 is out of range [0, 255]"));
   std::string typo = one_register;
   typo.replace(typo.find("unit ="), 6, "units =");
   EXPECT_THAT(error_for(typo), HasSubstr("missing key 'register[0].unit'"));

@@ -1,5 +1,7 @@
 #include "dofbox/pty_device_host.hpp"
 
+#include "dofbox/clock.hpp"
+
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -18,10 +20,10 @@
 namespace dofbox {
 
 namespace {
-using Clock = std::chrono::steady_clock;
+using WallTime = std::chrono::steady_clock;
 
 struct PendingReply {
-  Clock::time_point due;
+  WallTime::time_point due;
   std::vector<std::uint8_t> bytes;
 };
 }  // namespace
@@ -71,8 +73,8 @@ DeviceStats PtyDeviceHost::stats() const {
 void PtyDeviceHost::serve() {
   const int master = pty_.master_fd();
   WirePacer pacer(options_.baud, options_.i2c_hz);
-  const Clock::time_point epoch = Clock::now();
-  auto seconds_since_epoch = [&](Clock::time_point t) {
+  const WallTime::time_point epoch = WallTime::now();
+  auto seconds_since_epoch = [&](WallTime::time_point t) {
     return std::chrono::duration<double>(t - epoch).count();
   };
   std::deque<PendingReply> pending;
@@ -91,7 +93,7 @@ void PtyDeviceHost::serve() {
       break;
     }
     // Move due replies to the output buffer.
-    const auto now = Clock::now();
+    const auto now = WallTime::now();
     while (!pending.empty() && pending.front().due <= now) {
       out.insert(out.end(), pending.front().bytes.begin(), pending.front().bytes.end());
       pending.pop_front();
@@ -119,7 +121,7 @@ void PtyDeviceHost::serve() {
     int timeout_ms = 50;
     if (!pending.empty()) {
       const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(
-          pending.front().due - Clock::now());
+          pending.front().due - WallTime::now());
       timeout_ms = static_cast<int>(std::max<long long>(0, (wait.count() + 999) / 1000));
     }
     if (!out.empty()) timeout_ms = std::min(timeout_ms, 1);
@@ -141,17 +143,29 @@ void PtyDeviceHost::serve() {
           std::lock_guard lock(device_mutex_);
           done = device_.feed(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)));
         }
-        const auto arrival = Clock::now();
+        const auto arrival = WallTime::now();
+        if (options_.simulated_clock != nullptr) {
+          // Simulated time: the frames ran at the clock's present; the clock moves on
+          // to the moment the last reply would have reached the PC.
+          SimulatedClock& clock = *options_.simulated_clock;
+          const double sent_s = clock.now_s();
+          double last_s = sent_s;
+          for (const auto& t : done) {
+            last_s = std::max(last_s, pacer.schedule(sent_s, t.request_bytes,
+                                                     t.reply_bytes.size(), t.i2c_bits));
+          }
+          clock.sleep_until(last_s);
+        }
         for (auto& t : done) {
           if (t.reply_bytes.empty()) continue;
-          Clock::time_point due = arrival;
-          if (options_.pace) {
+          WallTime::time_point due = arrival;
+          if (options_.pace && options_.simulated_clock == nullptr) {
             // A PTY delivers the request at once; charge its serial time from the
             // moment it arrived (frames of one batch queue up on the request line).
             const double sent_s = seconds_since_epoch(arrival);
             const double ready_s = pacer.schedule(sent_s, t.request_bytes,
                                                   t.reply_bytes.size(), t.i2c_bits);
-            due = epoch + std::chrono::duration_cast<Clock::duration>(
+            due = epoch + std::chrono::duration_cast<WallTime::duration>(
                               std::chrono::duration<double>(ready_s));
           }
           pending.push_back(PendingReply{due, std::move(t.reply_bytes)});

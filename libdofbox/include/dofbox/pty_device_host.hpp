@@ -16,8 +16,15 @@
 
 namespace dofbox {
 
+class SimulatedClock;
+
 struct PtyDeviceHostOptions {
-  bool pace{false};       ///< delay replies by their wire time
+  bool pace{false};       ///< delay replies by their wire time (wall clock)
+  /// Simulated time instead of pacing: each serial write's frames are run at the
+  /// clock's present time, then the clock advances to when the last reply would reach
+  /// the PC on a real line (WirePacer); replies are sent at once in wall time. Frames
+  /// of one write therefore all see the same instant. Must outlive the host.
+  SimulatedClock* simulated_clock{nullptr};
   double baud{115200.0};  ///< for pacing
   double i2c_hz{100000.0};
   TranslatorDeviceOptions device{};

@@ -1,0 +1,46 @@
+#include "dofbox/bench_connection.hpp"
+
+#include <fmt/format.h>
+
+#include "dofbox/errors.hpp"
+#include "dofbox/pty_device_host.hpp"
+#include "dofbox/serial_transport.hpp"
+
+namespace dofbox {
+
+BenchConnection::BenchConnection(const BenchOptions& options) : seed_(options.seed) {
+  codec_ = make_codec(options.dialect);
+  if (options.port.empty()) {
+    auto clock = std::make_unique<SimulatedClock>();
+    SimulatedBenchOptions bench_options;
+    bench_options.modules = options.simulated_modules;
+    bench_options.seed = options.seed;
+    simulated_bench_ = std::make_unique<SimulatedBench>(nominal_module_parameters(), *clock, bench_options);
+    PtyDeviceHostOptions host_options;
+    host_options.simulated_clock = clock.get();  // simulated time: wire time advances it
+    host_ = std::make_unique<PtyDeviceHost>(*codec_, *simulated_bench_, FaultPlan{}, host_options);
+    port_ = host_->port();
+    clock_ = std::move(clock);
+  } else {
+    clock_ = std::make_unique<WallClock>();
+    port_ = options.port;
+  }
+  serial_ = std::make_unique<SerialTransport>(port_);
+  TranslatorClientOptions client_options;
+  client_options.timeout_ms = options.timeout_ms;
+  client_options.retries = options.retries;
+  client_ = std::make_unique<TranslatorClient>(*serial_, *codec_, client_options);
+  bus_ = std::make_unique<ModuleBus>(*client_);
+}
+
+BenchConnection::~BenchConnection() {
+  // The client closes the port before the simulated device host stops.
+  bus_.reset();
+  client_.reset();
+  serial_.reset();
+  host_.reset();
+}
+
+std::string BenchConnection::bench_name() const { return simulated() ? "simulated" : port_; }
+
+}  // namespace dofbox
