@@ -16,7 +16,7 @@ packages=(
   clang libclang-rt-14-dev
   # plots and independent checks
   python3 python3-numpy python3-scipy python3-matplotlib
-  octave octave-control
+  octave octave-control gnuplot-nox fonts-freefont-otf
   # terminal tests
   socat
 )
