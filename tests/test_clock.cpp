@@ -1,5 +1,7 @@
 #include "dofbox/clock.hpp"
+#include "dofbox/errors.hpp"
 
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -36,4 +38,24 @@ TEST(Clock, WallClockSleepsAtLeastTheDuration) {
   const double before = clock.now_s();
   clock.sleep_for(0.02);
   EXPECT_GE(clock.now_s() - before, 0.02);
+}
+
+TEST(Clock, ScaledWallClockRunsSpeedTimesFasterAndSleepsInScaledTime) {
+  ScaledWallClock clock(10.0);
+  WallClock wall;
+  const double before = clock.now_s();
+  const double wall_before = wall.now_s();
+  clock.sleep_for(0.2);  // 0.02 s of wall time
+  const double scaled = clock.now_s() - before;
+  const double real = wall.now_s() - wall_before;
+  EXPECT_GE(scaled, 0.2);
+  EXPECT_GE(real, 0.02);
+  EXPECT_LT(real, 0.15);  // not the unscaled 0.2 s (generous for a loaded machine)
+  EXPECT_NEAR(scaled / real, 10.0, 1.0);
+}
+
+TEST(Clock, ScaledWallClockRejectsANonPositiveSpeed) {
+  EXPECT_THROW(ScaledWallClock(0.0), RangeError);
+  EXPECT_THROW(ScaledWallClock(-2.0), RangeError);
+  EXPECT_THROW(ScaledWallClock(std::numeric_limits<double>::infinity()), RangeError);
 }

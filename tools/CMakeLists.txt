@@ -1,7 +1,10 @@
-# Each tools/NAME.cpp is one command-line program (dofbox, dofbox-sim, ...).
+# Each tools/NAME.cpp is one command-line program (dofbox, dofbox-sim, ...). Targets are
+# named tool_NAME (the library already owns the target name "dofbox"); the executable
+# keeps NAME.
 file(GLOB DOFBOX_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${DOFBOX_TOOLS})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE dofbox::dofbox CLI11::CLI11 dofbox_warnings)
+  add_executable(tool_${name} ${src})
+  set_target_properties(tool_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(tool_${name} PRIVATE dofbox::dofbox CLI11::CLI11 dofbox_warnings)
 endforeach()

@@ -33,6 +33,21 @@ class WallClock final : public Clock {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// Real time sped up (or slowed down) by `speed`: now_s() runs `speed` times as fast as
+/// the wall clock and sleep_for(d) waits d / speed of wall time. dofbox-sim --speed.
+class ScaledWallClock final : public Clock {
+ public:
+  /// Throws RangeError unless speed is finite and > 0.
+  explicit ScaledWallClock(double speed);
+  double now_s() const override;
+  void sleep_for(double duration_s) override;
+  double speed() const { return speed_; }
+
+ private:
+  WallClock wall_;
+  double speed_;
+};
+
 /// Simulated time: starts at 0, moves only when told. Safe to share between the
 /// exercise's thread and the simulated bench's thread.
 class SimulatedClock final : public Clock {

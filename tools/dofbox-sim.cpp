@@ -1,0 +1,460 @@
+// dofbox-sim: the simulated bench as a serial port. Six (--modules) simulated modules
+// behind an emulated translator on a pseudo-terminal; any program opens the printed
+// /dev/pts/N (or the --link path) as it would /dev/ttyUSB0. Runs in (scaled) real
+// time: the modules are advanced lazily to the clock's present at every transaction
+// (and a few times a second while idle). Fixture actions (inertia, bar, obstacle,
+// push, reset) and ground truth (angle, time) come in on a line protocol over stdin
+// and/or a Unix-domain socket (--control PATH). docs/protocol.md, "dofbox-sim".
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "dofbox/bus_errors.hpp"
+#include "dofbox/clock.hpp"
+#include "dofbox/errors.hpp"
+#include "dofbox/interrupt.hpp"
+#include "dofbox/module_parameters.hpp"
+#include "dofbox/pty_device_host.hpp"
+#include "dofbox/simulated_bench.hpp"
+#include "dofbox/translator_codec.hpp"
+#include "dofbox/translator_device.hpp"
+
+namespace fs = std::filesystem;
+using namespace dofbox;
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+struct SimOptions {
+  int modules{6};
+  std::uint64_t seed{1};
+  std::string dialect{"checked"};
+  bool pace{true};
+  double speed{1.0};
+  std::string link;
+  std::string control;
+  bool stdin_commands{true};
+  // Faults (FaultPlan).
+  double corrupt_rate{0.0};
+  double corrupt_request_rate{0.0};
+  std::size_t drop_every{0};
+  std::size_t silent_after{0};
+  std::string nack_address;
+  std::size_t hang_up_after{0};
+  std::size_t reset_after{0};
+  std::uint32_t fault_seed{42};
+  // The robot variant (a simulated MuJoCo robot as the I2cTarget) will add
+  // `std::string robot;` here and a branch in make_target() below.
+};
+
+std::uint8_t parse_address(const std::string& text) {
+  std::size_t used = 0;
+  unsigned long value = 0;
+  try {
+    value = std::stoul(text, &used, 0);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || value > kMaxI2cAddress) {
+    throw RangeError(fmt::format("'{}' is not a 7-bit I2C address (0x00..0x7F, e.g. 0x10)", text));
+  }
+  return static_cast<std::uint8_t>(value);
+}
+
+double parse_number(const std::string& text, const char* what) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(value)) {
+    throw RangeError(fmt::format("'{}' is not a number ({})", text, what));
+  }
+  return value;
+}
+
+// What the translator talks to. Today: the simulated bench; the robot variant will
+// return its own I2cTarget here (and the fixture commands then say "not available").
+struct SimTarget {
+  std::unique_ptr<Clock> clock;
+  std::unique_ptr<SimulatedBench> bench;
+  I2cTarget& target() { return *bench; }
+};
+
+SimTarget make_target(const SimOptions& o) {
+  SimTarget t;
+  t.clock = std::make_unique<ScaledWallClock>(o.speed);
+  SimulatedBenchOptions bench_options;
+  bench_options.modules = o.modules;
+  bench_options.seed = o.seed;
+  t.bench = std::make_unique<SimulatedBench>(nominal_module_parameters(), *t.clock, bench_options);
+  return t;
+}
+
+FaultPlan make_faults(const SimOptions& o) {
+  FaultPlan f;
+  if (o.corrupt_rate < 0.0 || o.corrupt_rate > 1.0 || o.corrupt_request_rate < 0.0 || o.corrupt_request_rate > 1.0) {
+    throw RangeError("corruption rates are probabilities per byte, 0..1");
+  }
+  f.corrupt_reply_rate = o.corrupt_rate;
+  f.corrupt_request_rate = o.corrupt_request_rate;
+  f.seed = o.fault_seed;
+  f.drop_every_nth_reply = o.drop_every;
+  f.silent_after_frames = o.silent_after;
+  if (!o.nack_address.empty()) f.nack_address = parse_address(o.nack_address);
+  f.hang_up_after_frames = o.hang_up_after;
+  f.reset_module_after_frames = o.reset_after;
+  return f;
+}
+
+// ---- the control line protocol ----
+
+struct CommandResult {
+  std::string reply;  // "ok ..." or "error: ..."
+  bool quit{false};
+};
+
+class Controller {
+ public:
+  Controller(SimTarget& target, const PtyDeviceHost& host) : target_(target), host_(host) {}
+
+  CommandResult run(const std::string& line) {
+    std::istringstream in(line);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    if (words.empty()) return {"", false};
+    try {
+      return {dispatch(words), words[0] == "quit"};
+    } catch (const std::exception& e) {
+      return {fmt::format("error: {}", e.what()), false};
+    }
+  }
+
+ private:
+  static void expect_args(const std::vector<std::string>& w, std::size_t n, const char* usage) {
+    if (w.size() != n) throw Error(fmt::format("usage: {}", usage));
+  }
+
+  std::string dispatch(const std::vector<std::string>& w) {
+    const std::string& cmd = w[0];
+    SimulatedBench& bench = *target_.bench;
+    if (cmd == "help") {
+      return "ok commands: inertia ADDR KG_M2 | bar ADDR NM|off | obstacle ADDR DEG|off | push ADDR NEWTON | "
+             "angle ADDR | reset ADDR | time | modules | stats | quit";
+    }
+    if (cmd == "quit") return "ok bye";
+    if (cmd == "time") {
+      expect_args(w, 1, "time");
+      return fmt::format("ok time {:.6f} s", bench.clock().now_s());
+    }
+    if (cmd == "modules") {
+      std::string out = "ok modules";
+      for (auto a : bench.addresses()) out += fmt::format(" 0x{:02X}", a);
+      return out;
+    }
+    if (cmd == "stats") {
+      const DeviceStats s = host_.stats();
+      return fmt::format("ok stats frames {} crc_failures {} garbage_bytes {} replies_suppressed {} "
+                         "bytes_corrupted {} client_hangups {}",
+                         s.frames, s.crc_failures, s.garbage_bytes, s.replies_suppressed, s.bytes_corrupted,
+                         host_.client_hangups());
+    }
+    if (cmd == "inertia") {
+      expect_args(w, 3, "inertia ADDR KG_M2");
+      const auto a = parse_address(w[1]);
+      const double j = parse_number(w[2], "added inertia in kg m^2");
+      bench.with_module(a, [&](SimulatedModule& m) { m.plant().set_load_inertia_kg_m2(j); });
+      return fmt::format("ok inertia 0x{:02X} {:.6g} kg m^2", a, j);
+    }
+    if (cmd == "bar") {
+      expect_args(w, 3, "bar ADDR NM|off");
+      const auto a = parse_address(w[1]);
+      if (w[2] == "off") {
+        bench.with_module(a, [&](SimulatedModule& m) { m.plant().remove_bar(); });
+        return fmt::format("ok bar 0x{:02X} off", a);
+      }
+      const double amplitude = parse_number(w[2], "gravity torque amplitude m g l in N m");
+      bench.with_module(a, [&](SimulatedModule& m) { m.plant().set_gravity_torque_amplitude_Nm(amplitude); });
+      return fmt::format("ok bar 0x{:02X} {:.6g} N m", a, amplitude);
+    }
+    if (cmd == "obstacle") {
+      expect_args(w, 3, "obstacle ADDR DEG|off");
+      const auto a = parse_address(w[1]);
+      if (w[2] == "off") {
+        bench.with_module(a, [&](SimulatedModule& m) { m.plant().remove_obstacle(); });
+        return fmt::format("ok obstacle 0x{:02X} off", a);
+      }
+      const double deg = parse_number(w[2], "obstacle angle in degrees");
+      std::string side;
+      bench.with_module(a, [&](SimulatedModule& m) {
+        // The stop is placed on the side of the output where it is: below the present
+        // angle it blocks decreasing motion, above it increasing motion.
+        Obstacle o;
+        o.angle_rad = deg / kDegPerRad;
+        o.blocks = o.angle_rad <= m.plant().output_angle_rad() ? Obstacle::Blocks::Decreasing
+                                                               : Obstacle::Blocks::Increasing;
+        side = o.blocks == Obstacle::Blocks::Decreasing ? "below" : "above";
+        m.plant().set_obstacle(o);
+      });
+      return fmt::format("ok obstacle 0x{:02X} {:.6g} deg ({} the output)", a, deg, side);
+    }
+    if (cmd == "push") {
+      expect_args(w, 3, "push ADDR NEWTON");
+      const auto a = parse_address(w[1]);
+      const double force = parse_number(w[2], "force at the rod end in N");
+      double torque = 0.0;
+      bench.with_module(a, [&](SimulatedModule& m) {
+        const auto& bar = m.plant().load().bar_load();
+        const double rod = bar ? bar->rod_length_m : BarLoad{}.rod_length_m;
+        torque = force * rod;
+        m.plant().set_external_torque_Nm(torque);
+      });
+      return fmt::format("ok push 0x{:02X} {:.6g} N ({:.6g} N m on the output)", a, force, torque);
+    }
+    if (cmd == "angle") {
+      expect_args(w, 2, "angle ADDR");
+      const auto a = parse_address(w[1]);
+      double angle = 0.0;
+      bench.with_module(a, [&](SimulatedModule& m) { angle = m.plant().output_angle_rad(); });
+      return fmt::format("ok angle 0x{:02X} {:.6f} rad {:.4f} deg", a, angle, angle * kDegPerRad);
+    }
+    if (cmd == "reset") {
+      expect_args(w, 2, "reset ADDR");
+      const auto a = parse_address(w[1]);
+      bench.with_module(a, [&](SimulatedModule& m) { m.power_cycle(); });
+      return fmt::format("ok reset 0x{:02X}", a);
+    }
+    throw Error(fmt::format("unknown command '{}' (try: help)", cmd));
+  }
+
+  SimTarget& target_;
+  const PtyDeviceHost& host_;
+};
+
+// A connection of the control channel (stdin or a socket client): bytes in, lines out.
+struct ControlPeer {
+  int fd{-1};
+  int out_fd{-1};
+  std::string pending;
+  bool is_stdin{false};
+};
+
+void send_line(int fd, const std::string& line) {
+  std::string s = line + "\n";
+  const char* p = s.data();
+  std::size_t left = s.size();
+  while (left > 0) {
+    const ssize_t n = ::send(fd, p, left, MSG_NOSIGNAL);
+    if (n < 0 && errno == ENOTSOCK) {
+      const ssize_t m = ::write(fd, p, left);
+      if (m <= 0) return;
+      p += m;
+      left -= static_cast<std::size_t>(m);
+      continue;
+    }
+    if (n <= 0) return;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+int open_control_socket(const std::string& path) {
+  sockaddr_un addr{};
+  if (path.size() >= sizeof(addr.sun_path)) {
+    throw RangeError(fmt::format("--control {}: path longer than {} bytes", path, sizeof(addr.sun_path) - 1));
+  }
+  std::error_code ec;
+  if (fs::is_socket(fs::symlink_status(path, ec))) fs::remove(path, ec);  // stale socket of a killed run
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) throw Error(fmt::format("socket: {}", std::strerror(errno)));
+  addr.sun_family = AF_UNIX;
+  std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 4) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw Error(fmt::format("--control {}: {}", path, std::strerror(e)));
+  }
+  return fd;
+}
+
+// The stable symlink to the pseudo-terminal; removed at exit if it still points there.
+class PortLink {
+ public:
+  PortLink(std::string link, const std::string& target) : link_(std::move(link)), target_(target) {
+    std::error_code ec;
+    const auto st = fs::symlink_status(link_, ec);
+    if (fs::is_symlink(st)) {
+      fs::remove(link_);  // a link left by an earlier (killed) run
+    } else if (fs::exists(st)) {
+      throw Error(fmt::format("--link {}: exists and is not a symbolic link; not replacing it", link_));
+    }
+    fs::create_symlink(target_, link_);
+  }
+  ~PortLink() {
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(link_, ec)) && fs::read_symlink(link_, ec) == target_) {
+      fs::remove(link_, ec);
+    }
+  }
+  PortLink(const PortLink&) = delete;
+  PortLink& operator=(const PortLink&) = delete;
+
+ private:
+  std::string link_;
+  fs::path target_;
+};
+
+int serve(const SimOptions& o) {
+  auto codec = make_codec(o.dialect);
+  SimTarget target = make_target(o);
+  PtyDeviceHostOptions host_options;
+  host_options.pace = o.pace;
+  PtyDeviceHost host(*codec, target.target(), make_faults(o), host_options);
+
+  std::optional<PortLink> link;
+  if (!o.link.empty()) link.emplace(o.link, host.port());
+  int listen_fd = -1;
+  if (!o.control.empty()) listen_fd = open_control_socket(o.control);
+
+  fmt::print("dofbox-sim: serving {} modules on {}\n", target.bench->addresses().size(), host.port());
+  if (!o.link.empty()) fmt::print("dofbox-sim: linked as {}\n", o.link);
+  if (listen_fd >= 0) fmt::print("dofbox-sim: control socket {}\n", o.control);
+  fmt::print("dofbox-sim: dialect {}, {}, speed {}x, modules at 0x{:02X}..0x{:02X}, seed {}\n", codec->name(),
+             o.pace ? "paced at 115200 baud / 100 kHz I2C" : "unpaced", o.speed, target.bench->addresses().front(),
+             target.bench->addresses().back(), o.seed);
+  std::fflush(stdout);
+
+  Controller controller(target, host);
+  std::vector<ControlPeer> peers;
+  if (o.stdin_commands) peers.push_back(ControlPeer{STDIN_FILENO, STDOUT_FILENO, {}, true});
+  bool quit = false;
+  int status = 0;
+  while (!quit && !interrupt_requested()) {
+    if (host.hung_up()) {
+      fmt::print(stderr, "dofbox-sim: the line was hung up (hang-up fault after {} frames); exiting\n",
+                 o.hang_up_after);
+      break;
+    }
+    std::vector<pollfd> fds;
+    for (const auto& p : peers) fds.push_back({p.fd, POLLIN, 0});
+    if (listen_fd >= 0) fds.push_back({listen_fd, POLLIN, 0});
+    const int rc = ::poll(fds.data(), fds.size(), 100);
+    // Keep the modules near the present while idle, so one late transaction never has
+    // to simulate a long pause at once.
+    target.bench->catch_up();
+    if (rc < 0) {
+      if (errno == EINTR) continue;
+      fmt::print(stderr, "dofbox-sim: poll: {}\n", std::strerror(errno));
+      status = 1;
+      break;
+    }
+    if (listen_fd >= 0 && (fds.back().revents & POLLIN)) {
+      const int client = ::accept4(listen_fd, nullptr, nullptr, SOCK_CLOEXEC);
+      if (client >= 0) peers.push_back(ControlPeer{client, client, {}, false});
+    }
+    std::vector<std::size_t> closed;
+    for (std::size_t i = 0; i < peers.size() && i < fds.size(); ++i) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      ControlPeer& p = peers[i];
+      char buf[1024];
+      const ssize_t n = ::read(p.fd, buf, sizeof buf);
+      if (n <= 0) {
+        if (n < 0 && errno == EINTR) continue;
+        closed.push_back(i);  // EOF on stdin: keep serving the port
+        continue;
+      }
+      p.pending.append(buf, static_cast<std::size_t>(n));
+      for (std::size_t nl; (nl = p.pending.find('\n')) != std::string::npos;) {
+        std::string line = p.pending.substr(0, nl);
+        p.pending.erase(0, nl + 1);
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const CommandResult r = controller.run(line);
+        if (!r.reply.empty()) send_line(p.out_fd, r.reply);
+        if (p.is_stdin) std::fflush(stdout);
+        quit = quit || r.quit;
+      }
+    }
+    for (auto it = closed.rbegin(); it != closed.rend(); ++it) {
+      if (!peers[*it].is_stdin) ::close(peers[*it].fd);
+      peers.erase(peers.begin() + static_cast<long>(*it));
+    }
+  }
+  for (const auto& p : peers) {
+    if (!p.is_stdin) ::close(p.fd);
+  }
+  if (listen_fd >= 0) {
+    ::close(listen_fd);
+    std::error_code ec;
+    fs::remove(o.control, ec);
+  }
+  const DeviceStats s = host.stats();
+  fmt::print(stderr, "dofbox-sim: stopped{}: {} frames, {} CRC failures, {} garbage bytes, {} replies suppressed\n",
+             interrupt_requested() ? " by a signal" : "", s.frames, s.crc_failures, s.garbage_bytes,
+             s.replies_suppressed);
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dofbox-sim: simulated DOF BOX II modules behind an emulated I2C-RS232 translator on a "
+               "pseudo-terminal. Prints the port on the first line; fixture commands on stdin or --control "
+               "(docs/protocol.md, \"dofbox-sim\")."};
+  SimOptions o;
+  app.add_option("--modules", o.modules, "number of modules, at I2C 0x10 upwards (1..16)")->capture_default_str();
+  app.add_option("--seed", o.seed, "module i is drawn with seed + i")->capture_default_str();
+  app.add_option("--dialect", o.dialect, "translator dialect")
+      ->check(CLI::IsMember({"checked", "devantech"}))
+      ->capture_default_str();
+  app.add_flag("--pace,!--no-pace", o.pace, "hold replies back as 115200 baud and 100 kHz I2C would (default on)");
+  app.add_option("--speed", o.speed, "the modules' time runs this many times as fast as real time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--link", o.link, "make a symbolic link PATH -> the pseudo-terminal (removed at exit)");
+  app.add_option("--control", o.control, "also accept fixture commands on a Unix-domain socket at PATH");
+  app.add_flag("!--no-stdin", o.stdin_commands, "do not read fixture commands from stdin");
+  auto* faults = "Faults (FaultPlan)";
+  app.add_option("--corrupt-rate", o.corrupt_rate, "per reply byte: probability of one flipped bit")->group(faults);
+  app.add_option("--corrupt-request-rate", o.corrupt_request_rate, "per received byte: probability of a flipped bit")
+      ->group(faults);
+  app.add_option("--drop-every", o.drop_every, "replies N, 2N, 3N ... are not sent")->group(faults);
+  app.add_option("--silent-after", o.silent_after, "frames after the N-th are neither run nor answered")
+      ->group(faults);
+  app.add_option("--nack-address", o.nack_address, "this I2C address never acknowledges (absent)")->group(faults);
+  app.add_option("--hang-up-after", o.hang_up_after, "hang up the line after answering the N-th frame")
+      ->group(faults);
+  app.add_option("--reset-after", o.reset_after, "the module of the N-th frame resets after it")->group(faults);
+  app.add_option("--fault-seed", o.fault_seed, "seed of the corruption faults")->group(faults)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  install_interrupt_handlers();
+  ::signal(SIGPIPE, SIG_IGN);
+  try {
+    return serve(o);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "dofbox-sim: error: {}\n", e.what());
+    return 1;
+  }
+}

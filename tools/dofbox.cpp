@@ -1,0 +1,486 @@
+// dofbox: the bench tool a student runs first. Finds the modules, reads and writes
+// registers by name in SI units (range-checked through the register map: a bad value
+// is refused before anything is sent), shows a live table, sets the PD gains, stops
+// every motor. `--port` picks a real translator (or a dofbox-sim link); without it the
+// built-in simulated bench answers.
+//
+// Safety: Ctrl-C, SIGTERM and every fatal error turn every motor off before exit;
+// position setpoints beyond +/-90 deg (and the module's position_min/max) and PWM
+// beyond the module's pwm_limit are refused; a command that enables a motor arms the
+// module's watchdog first (--watchdog-ms, default 500), so a motor never runs on
+// after the program that started it went away.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "dofbox/bench_connection.hpp"
+#include "dofbox/bus_errors.hpp"
+#include "dofbox/errors.hpp"
+#include "dofbox/fixed_point_pid.hpp"
+#include "dofbox/interrupt.hpp"
+#include "dofbox/module_bus.hpp"
+#include "dofbox/module_parameters.hpp"
+#include "dofbox/register_map.hpp"
+
+using namespace dofbox;
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr int kExitError = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+struct GlobalOptions {
+  std::string port;
+  std::string dialect{"checked"};
+  std::uint64_t seed{1};
+  int modules{6};
+  double timeout_ms{50.0};
+  int retries{2};
+  std::string address{"0x10"};
+  std::optional<double> watchdog_ms;  // unset: 500 for commands that enable a motor
+};
+constexpr double kDefaultWatchdogMs = 500.0;
+
+std::uint8_t parse_address(const std::string& text) {
+  std::size_t used = 0;
+  unsigned long value = 0;
+  try {
+    value = std::stoul(text, &used, 0);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || value > kMaxI2cAddress) {
+    throw RangeError(fmt::format("--address {}: not a 7-bit I2C address (0x00..0x7F, e.g. 0x10)", text));
+  }
+  return static_cast<std::uint8_t>(value);
+}
+
+/// "30deg", "0.5 rad", "-20", "250ms", "100mA": the SI value for register `r`.
+double parse_si_value(const RegisterInfo& r, const std::string& text) {
+  std::size_t used = 0;
+  double number = 0.0;
+  try {
+    number = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || !std::isfinite(number)) {
+    throw RangeError(fmt::format("{}: '{}' is not a number", r.name, text));
+  }
+  std::string unit = text.substr(used);
+  while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
+  if (unit.empty() || unit == r.unit) return number;
+  if (r.unit == "rad" && (unit == "deg" || unit == "°")) return number / kDegPerRad;
+  if (r.unit == "rad/s" && unit == "deg/s") return number / kDegPerRad;
+  if (r.unit == "s" && unit == "ms") return number / 1000.0;
+  if (r.unit == "A" && unit == "mA") return number / 1000.0;
+  throw RangeError(fmt::format("{}: unknown unit '{}' (the register is in {}{})", r.name, unit,
+                               r.unit.empty() ? "plain numbers" : r.unit,
+                               r.unit == "rad" ? "; deg is accepted" : ""));
+}
+
+std::string si_text(const RegisterInfo& r, double si) {
+  if (r.unit.empty()) return fmt::format("{:.6g}", si);
+  std::string s = fmt::format("{:.6g} {}", si, r.unit);
+  if (r.unit == "rad") s += fmt::format(" = {:.4g} deg", si * kDegPerRad);
+  if (r.unit == "rad/s") s += fmt::format(" = {:.4g} deg/s", si * kDegPerRad);
+  return s;
+}
+
+/// "raw 256 = 0.523599 rad = 30 deg" / "raw 219 (0xDB)".
+std::string value_text(const RegisterInfo& r, std::int64_t raw) {
+  if (r.unit.empty() && r.scale == 1.0) return fmt::format("raw {} (0x{:X})", raw, static_cast<std::uint64_t>(raw) & 0xFFFF);
+  return fmt::format("raw {} = {}", raw, si_text(r, r.to_si(raw)));
+}
+
+/// Limits of a register in the user's units, for error messages.
+std::string limits_text(const RegisterInfo& r) {
+  if (r.unit == "rad") {
+    return fmt::format("[{:.4g}, {:.4g}] deg (raw {}..{})", r.to_si(r.min) * kDegPerRad, r.to_si(r.max) * kDegPerRad,
+                       r.min, r.max);
+  }
+  if (r.unit.empty() && r.scale == 1.0) return fmt::format("[{}, {}]", r.min, r.max);
+  return fmt::format("[{:.6g}, {:.6g}] {} (raw {}..{})", r.to_si(r.min), r.to_si(r.max), r.unit, r.min, r.max);
+}
+
+/// The raw value of a user value, checked against the register map; throws RangeError
+/// (nothing is sent) with the limit in the message.
+std::int64_t checked_raw(const RegisterInfo& r, const std::string& text, bool raw_input) {
+  if (!r.writable()) throw RangeError(fmt::format("register {} is read-only", r.name));
+  double raw = 0.0;
+  std::string shown = text;
+  if (raw_input) {
+    std::size_t used = 0;
+    try {
+      raw = static_cast<double>(std::stoll(text, &used, 0));
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size()) throw RangeError(fmt::format("{}: --raw '{}' is not an integer", r.name, text));
+  } else {
+    const double si = parse_si_value(r, text);
+    raw = std::round(si / r.scale);
+    shown = fmt::format("{} ({})", text, si_text(r, si));
+  }
+  if (!(raw >= static_cast<double>(r.min) && raw <= static_cast<double>(r.max))) {
+    throw RangeError(fmt::format("{}: {} is outside the register's limits {}; nothing sent", r.name, shown,
+                                 limits_text(r)));
+  }
+  return static_cast<std::int64_t>(raw);
+}
+
+/// One connected bench, plus what the safety paths need to know.
+class Session {
+ public:
+  explicit Session(const GlobalOptions& g) : g_(g), bench_(bench_options(g)) {}
+
+  ModuleBus& bus() { return bench_.bus(); }
+  BenchConnection& bench() { return bench_; }
+  const RegisterMap& map() { return bench_.bus().map(); }
+  void touched(std::uint8_t a) { touched_.insert(a); }
+  void touched(const std::vector<std::uint8_t>& as) { touched_.insert(as.begin(), as.end()); }
+  std::string where() const {
+    return bench_.simulated() ? fmt::format("the simulated bench ({})", bench_.port()) : bench_.port();
+  }
+
+  std::vector<std::uint8_t> scan() {
+    auto found = bus().scan();
+    touched(found);
+    return found;
+  }
+
+  /// Arms the watchdog of `a` when the command enables a motor (default 500 ms) or
+  /// when --watchdog-ms was given.
+  void arm_watchdog(std::uint8_t a, bool enables_motor) {
+    if (!g_.watchdog_ms && !enables_motor) return;
+    const double ms = g_.watchdog_ms.value_or(kDefaultWatchdogMs);
+    const RegisterInfo& w = map().at("watchdog_ms");
+    const std::int64_t raw = w.from_si(ms / 1000.0);
+    bus().set_raw(a, "watchdog_ms", raw);
+    if (raw == 0) {
+      fmt::print("module 0x{:02X}: watchdog off (--watchdog-ms 0): the motor runs until told otherwise\n", a);
+    } else {
+      fmt::print("module 0x{:02X}: watchdog {} ms: the motor stops when no bus transaction reached the module for "
+                 "that long\n", a, raw);
+    }
+  }
+
+  /// Every motor off: the modules this run talked to, and the kit's six.
+  void stop_motors(const char* why) noexcept {
+    try {
+      std::set<std::uint8_t> all = touched_;
+      for (int i = 0; i < 6; ++i) all.insert(static_cast<std::uint8_t>(kFirstModuleAddress + i));
+      const std::vector<std::uint8_t> list(all.begin(), all.end());
+      const std::size_t unconfirmed = bus().stop_all(list);
+      if (unconfirmed == 0) {
+        fmt::print(stderr, "dofbox: {}: every motor off\n", why);
+      } else {
+        fmt::print(stderr, "dofbox: {}: motor off sent to {} modules, {} did not confirm (absent or line down)\n",
+                   why, list.size(), unconfirmed);
+      }
+    } catch (...) {
+    }
+  }
+
+ private:
+  static BenchOptions bench_options(const GlobalOptions& g) {
+    BenchOptions b;
+    b.port = g.port;
+    b.dialect = g.dialect;
+    b.seed = g.seed;
+    b.simulated_modules = g.modules;
+    b.timeout_ms = g.timeout_ms;
+    b.retries = g.retries;
+    return b;
+  }
+
+  const GlobalOptions& g_;
+  BenchConnection bench_;
+  std::set<std::uint8_t> touched_;
+};
+
+// ---- commands ----
+
+int cmd_scan(Session& s) {
+  const auto found = s.scan();
+  for (auto a : found) {
+    const auto version = s.bus().get_raw(a, "firmware_version");
+    fmt::print("0x{:02X}  DOF BOX II module, firmware {}\n", a, version);
+  }
+  if (found.empty()) {
+    fmt::print(stderr, "dofbox: no module answered on {} (power? cable? I2C address?)\n", s.where());
+    return kExitError;
+  }
+  fmt::print("{} module{} on {}\n", found.size(), found.size() == 1 ? "" : "s", s.where());
+  return 0;
+}
+
+int cmd_get(Session& s, std::uint8_t a, const std::string& name) {
+  s.touched(a);
+  const RegisterInfo& r = s.map().at(name);
+  const auto raw = s.bus().get_raw(a, name);
+  fmt::print("module 0x{:02X} {}: {}\n", a, r.name, value_text(r, raw));
+  return 0;
+}
+
+int cmd_set(Session& s, std::uint8_t a, const RegisterInfo& r, std::int64_t raw) {
+  s.touched(a);
+  // The module's own limits, tighter than the register's.
+  if (r.name == "position_setpoint") {
+    const auto lo = s.bus().get_raw(a, "position_min");
+    const auto hi = s.bus().get_raw(a, "position_max");
+    if (raw < lo || raw > hi) {
+      throw RangeError(fmt::format("position_setpoint: {:.4g} deg is outside the module's position_min/max "
+                                   "[{:.4g}, {:.4g}] deg; nothing sent", r.to_si(raw) * kDegPerRad,
+                                   r.to_si(lo) * kDegPerRad, r.to_si(hi) * kDegPerRad));
+    }
+  }
+  if (r.name == "pwm_setpoint") {
+    const auto limit = s.bus().get_raw(a, "pwm_limit");
+    if (std::abs(raw) > limit) {
+      throw RangeError(fmt::format("pwm_setpoint: {} is beyond the module's pwm_limit of {}; nothing sent", raw, limit));
+    }
+  }
+  if (r.name == "mode" && raw != 0) s.arm_watchdog(a, true);
+  s.bus().set_raw(a, r.name, raw);
+  std::string line = fmt::format("module 0x{:02X} {} <- {}", a, r.name, value_text(r, raw));
+  if (r.readable()) line += fmt::format("; read back {}", value_text(r, s.bus().get_raw(a, r.name)));
+  fmt::print("{}\n", line);
+  return 0;
+}
+
+int cmd_dump(Session& s, std::uint8_t a) {
+  s.touched(a);
+  fmt::print("module 0x{:02X} on {}\n", a, s.where());
+  for (const auto& [r, raw] : s.bus().dump(a)) fmt::print("  {:<18} {}\n", r->name, value_text(*r, raw));
+  return 0;
+}
+
+int cmd_monitor(Session& s, double rate_hz, long count) {
+  const auto found = s.scan();
+  if (found.empty()) {
+    fmt::print(stderr, "dofbox: no module answered on {}\n", s.where());
+    return kExitError;
+  }
+  for (auto a : found) s.arm_watchdog(a, false);
+  const RegisterMap& map = s.map();
+  const RegisterInfo* enc = &map.at("encoder_position");
+  const RegisterInfo* pot = &map.at("potentiometer");
+  const RegisterInfo* cur = &map.at("motor_current");
+  const RegisterInfo* pwm = &map.at("applied_pwm");
+  std::vector<CycleRead> reads;
+  for (auto a : found) {
+    for (const RegisterInfo* r : {enc, pot, cur, pwm}) reads.push_back({a, r});
+  }
+  const bool tty = ::isatty(STDOUT_FILENO) != 0;
+  const double period = 1.0 / rate_hz;
+  Clock& clock = s.bench().clock();
+  for (long i = 0; count <= 0 || i < count; ++i) {
+    check_interrupt();
+    const auto values = s.bus().cycle({}, reads);
+    std::string out;
+    if (tty) out += "\x1b[H\x1b[J";
+    out += fmt::format("t = {:.3f} s   {}   ({} Hz{}, Ctrl-C to stop)\n", clock.now_s(), s.where(), rate_hz,
+                       count > 0 ? fmt::format(", {}/{}", i + 1, count) : "");
+    out += fmt::format("{:<6} {:>12} {:>12} {:>10} {:>6}\n", "module", "encoder/deg", "pot/deg", "current/A", "pwm");
+    for (std::size_t m = 0; m < found.size(); ++m) {
+      const std::int64_t* v = &values[4 * m];
+      out += fmt::format("0x{:02X}   {:>12.2f} {:>12.2f} {:>10.3f} {:>6}\n", found[m], enc->to_si(v[0]) * kDegPerRad,
+                         pot->to_si(v[1]) * kDegPerRad, cur->to_si(v[2]), v[3]);
+    }
+    std::fputs(out.c_str(), stdout);
+    std::fflush(stdout);
+    if (count > 0 && i + 1 >= count) break;
+    clock.sleep_for(period);
+    if (s.bench().simulated() && tty) WallClock().sleep_for(period);  // readable live view
+  }
+  return 0;
+}
+
+struct GainArgs {
+  std::int64_t kp{}, kp_div{}, kd{}, kd_div{};
+};
+
+int cmd_gains(Session& s, std::uint8_t a, const GainArgs& g) {
+  s.touched(a);
+  s.bus().set_raw(a, "KP", g.kp);
+  s.bus().set_raw(a, "KpDivPos", g.kp_div);
+  s.bus().set_raw(a, "KD", g.kd);
+  s.bus().set_raw(a, "KdDivPos", g.kd_div);
+  PidGains back;
+  back.KP = static_cast<std::uint16_t>(s.bus().get_raw(a, "KP"));
+  back.KpDivPos = static_cast<std::uint8_t>(s.bus().get_raw(a, "KpDivPos"));
+  back.KD = static_cast<std::uint16_t>(s.bus().get_raw(a, "KD"));
+  back.KdDivPos = static_cast<std::uint8_t>(s.bus().get_raw(a, "KdDivPos"));
+  back.KI = static_cast<std::uint16_t>(s.bus().get_raw(a, "KI"));
+  back.KiDivPos = static_cast<std::uint8_t>(s.bus().get_raw(a, "KiDivPos"));
+  const ModuleParameters nominal = nominal_module_parameters();
+  const ContinuousPid c = continuous_equivalent(back, nominal.tick_period_s());
+  const double rad_per_count = s.map().at("encoder_position").scale;
+  fmt::print("module 0x{:02X} gains (read back): KP {} KpDivPos {} KD {} KdDivPos {} KI {} KiDivPos {}\n", a,
+             back.KP, back.KpDivPos, back.KD, back.KdDivPos, back.KI, back.KiDivPos);
+  fmt::print("  continuous equivalent (h = {:.4g} ms): Kp = {:.6g} PWM/count = {:.6g} PWM/rad, Td = {:.6g} s",
+             1e3 * nominal.tick_period_s(), c.Kp, c.Kp / rad_per_count, c.Td_s);
+  if (std::isfinite(c.Ti_s)) fmt::print(", Ti = {:.6g} s", c.Ti_s);
+  fmt::print("\n");
+  const bool same = back.KP == g.kp && back.KpDivPos == g.kp_div && back.KD == g.kd && back.KdDivPos == g.kd_div;
+  if (!same) {
+    fmt::print(stderr, "dofbox: the module holds other gains than were written\n");
+    return kExitError;
+  }
+  return 0;
+}
+
+int cmd_stop(Session& s) {
+  const auto found = s.scan();
+  if (found.empty()) {
+    fmt::print(stderr, "dofbox: no module answered on {}\n", s.where());
+    return kExitError;
+  }
+  const std::size_t unconfirmed = s.bus().stop_all(found);
+  if (unconfirmed > 0) {
+    fmt::print(stderr, "dofbox: {} of {} modules did not confirm motor off\n", unconfirmed, found.size());
+    return kExitError;
+  }
+  fmt::print("motors off on {} modules:", found.size());
+  for (auto a : found) fmt::print(" 0x{:02X}", a);
+  fmt::print("\n");
+  return 0;
+}
+
+int cmd_registers(bool markdown) {
+  const RegisterMap& map = RegisterMap::shipped();
+  if (markdown) {
+    fmt::print("{}", map.markdown_table());
+    return 0;
+  }
+  for (const auto& r : map.registers()) {
+    fmt::print("0x{:02X} {:<18} {:>2}-bit {:<3} {:<2} {}\n", r.address, r.name, r.width_bits, r.is_signed ? "s" : "u",
+               to_string(r.access), limits_text(r));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dofbox: the DOF BOX II bench tool. Without --port it talks to the built-in simulated bench."};
+  app.fallthrough();
+  app.require_subcommand(1);
+  GlobalOptions g;
+  app.add_option("--port,-p", g.port, "serial port of the translator (/dev/ttyUSB0, COM3, a dofbox-sim link)");
+  app.add_option("--dialect", g.dialect, "translator dialect")
+      ->check(CLI::IsMember({"checked", "devantech"}))
+      ->capture_default_str();
+  app.add_option("--address,-a", g.address, "I2C address of the module (get, set, dump, gains)")->capture_default_str();
+  app.add_option("--seed", g.seed, "simulated bench: module i drawn with seed + i")->capture_default_str();
+  app.add_option("--modules", g.modules, "simulated bench: number of modules")->capture_default_str();
+  app.add_option("--timeout-ms", g.timeout_ms, "per transaction attempt")->capture_default_str();
+  app.add_option("--retries", g.retries, "extra attempts after a timeout or a bad reply")->capture_default_str();
+  app.add_option("--watchdog-ms", g.watchdog_ms,
+                 "arm the module watchdog (ms, 0 = off); default 500 for commands that enable a motor");
+
+  auto* scan = app.add_subcommand("scan", "list the modules on the bus");
+  std::string reg_name;
+  std::string value;
+  bool raw_input = false;
+  auto* get = app.add_subcommand("get", "read a register (raw and SI; degrees for rad registers)");
+  get->add_option("REGISTER", reg_name, "register name (dofbox registers)")->required();
+  auto* set = app.add_subcommand("set", "write a register, SI by default (30deg, 0.5rad, 250ms), range-checked");
+  set->add_option("REGISTER", reg_name, "register name")->required();
+  set->add_option("VALUE", value, "value in SI units (or raw with --raw); units deg, ms, mA accepted")->required();
+  set->add_flag("--raw", raw_input, "VALUE is a raw register value");
+  auto* dump = app.add_subcommand("dump", "read every register of a module");
+  double rate_hz = 10.0;
+  long count = 0;
+  auto* monitor = app.add_subcommand("monitor", "live table of every module: encoder, potentiometer, current, PWM");
+  monitor->add_option("--rate", rate_hz, "refreshes per second")->check(CLI::Range(0.1, 200.0))->capture_default_str();
+  monitor->add_option("--count", count, "stop after N refreshes (0: until Ctrl-C)")->capture_default_str();
+  GainArgs gains_args;
+  auto* gains = app.add_subcommand("gains", "write the PD gains, read them back, print the continuous Kp and Td");
+  gains->add_option("--kp", gains_args.kp, "KP")->required();
+  gains->add_option("--kp-div", gains_args.kp_div, "KpDivPos (right shift of the P term)")->required();
+  gains->add_option("--kd", gains_args.kd, "KD")->required();
+  gains->add_option("--kd-div", gains_args.kd_div, "KdDivPos (right shift of the D term)")->required();
+  auto* stop = app.add_subcommand("stop", "every motor off");
+  bool markdown = false;
+  auto* registers = app.add_subcommand("registers", "list the register map");
+  registers->add_flag("--markdown", markdown, "print the table of docs/registers.md");
+  CLI11_PARSE(app, argc, argv);
+
+  // Everything the user typed is checked before the bench is opened: nothing is sent
+  // for a bad register name or value.
+  std::uint8_t address = 0;
+  const RegisterInfo* set_reg = nullptr;
+  std::int64_t set_raw = 0;
+  try {
+    if (registers->parsed()) return cmd_registers(markdown);
+    address = parse_address(g.address);
+    const RegisterMap& map = RegisterMap::shipped();
+    if (get->parsed()) {
+      if (!map.at(reg_name).readable()) throw RangeError(fmt::format("register {} is write-only", reg_name));
+    }
+    if (set->parsed()) {
+      set_reg = &map.at(reg_name);
+      set_raw = checked_raw(*set_reg, value, raw_input);
+    }
+    if (gains->parsed()) {
+      map.at("KP").check_raw(gains_args.kp);
+      map.at("KpDivPos").check_raw(gains_args.kp_div);
+      map.at("KD").check_raw(gains_args.kd);
+      map.at("KdDivPos").check_raw(gains_args.kd_div);
+    }
+    if (g.watchdog_ms) (void)map.at("watchdog_ms").from_si(*g.watchdog_ms / 1000.0);
+  } catch (const Error& e) {
+    fmt::print(stderr, "dofbox: error: {}\n", e.what());
+    return kExitBadInput;
+  }
+
+  install_interrupt_handlers();
+  std::optional<Session> session;
+  try {
+    session.emplace(g);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "dofbox: error: {}\n", e.what());
+    return kExitError;
+  }
+  Session& s = *session;
+  try {
+    int rc = 0;
+    if (scan->parsed()) rc = cmd_scan(s);
+    if (get->parsed()) rc = cmd_get(s, address, reg_name);
+    if (set->parsed()) rc = cmd_set(s, address, *set_reg, set_raw);
+    if (dump->parsed()) rc = cmd_dump(s, address);
+    if (monitor->parsed()) rc = cmd_monitor(s, rate_hz, count);
+    if (gains->parsed()) rc = cmd_gains(s, address, gains_args);
+    if (stop->parsed()) rc = cmd_stop(s);
+    if (interrupt_requested()) {
+      s.stop_motors("interrupted");
+      return kExitInterrupted;
+    }
+    return rc;
+  } catch (const Interrupted&) {
+    s.stop_motors("interrupted (Ctrl-C / SIGTERM)");
+    return kExitInterrupted;
+  } catch (const RangeError& e) {
+    // A value the module's limits refuse: nothing was sent.
+    fmt::print(stderr, "dofbox: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "dofbox: error: {}\n", e.what());
+    s.stop_motors("after the error");
+    return kExitError;
+  }
+}
