@@ -1,0 +1,42 @@
+#pragma once
+// Exercise 1's measurements on the bench (handout 5.3.1.1.1), real or simulated:
+//  * break-away: with the bar unloaded, the PWM is raised one step at a time until
+//    the encoder moves; the current just before is the stall current that static
+//    friction held, k_M i the static friction torque at the motor;
+//  * slow sweeps: for each load the bar goes to -range in position mode, then speed
+//    mode drives it up to +range and back down at a near-motionless speed while the
+//    encoder and the motor current are sampled.
+#include <functional>
+#include <vector>
+
+#include "dofbox/efficiency_analysis.hpp"
+#include "dofbox/exercise.hpp"
+
+namespace dofbox {
+
+struct SweepOptions {
+  double range_rad{1.047};           // +/- 60 deg
+  double speed_rad_s{0.15};          // at the output: "near motionless"
+  double sample_period_s{0.02};
+  double settle_after_reversal_s{0.6};  // backlash crossing and friction reversal
+};
+
+struct BreakAway {
+  int direction{};                   // +1 / -1
+  int pwm{};                         // the last PWM that did not move the motor
+  double current_A{};                // measured at that PWM
+  double torque_Nm{};                // k_M current, at the motor
+};
+
+/// Position-loop gains for the sweeps: stiff enough to track slowly against 0.5 N m.
+void configure_tracking_gains(Exercise& ex);
+
+/// One break-away measurement (the module must be unloaded). Throws Error if the
+/// motor has not moved at PWM 127.
+BreakAway measure_break_away(Exercise& ex, int direction, double torque_constant_Nm_per_A);
+
+/// Sweeps up then down at one load; `on_sample` sees every sample as it is taken.
+void sweep_load(Exercise& ex, double load_amplitude_Nm, const SweepOptions& options,
+                const std::function<void(double time_s, const EfficiencySample&)>& on_sample);
+
+}  // namespace dofbox

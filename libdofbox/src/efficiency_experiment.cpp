@@ -1,0 +1,99 @@
+#include "dofbox/efficiency_experiment.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "dofbox/errors.hpp"
+
+namespace dofbox {
+
+void configure_tracking_gains(Exercise& ex) {
+  ModuleBus& bus = ex.bus();
+  const std::uint8_t m = ex.module();
+  bus.set_raw(m, "mode", 0);
+  // P only: at a near-motionless speed the encoder changes by one count every few
+  // ticks, and each change would give a derivative kick of KD PWM: with KD = 24 that
+  // is a 0.2 A spike in the very current the exercise measures.
+  bus.set_raw(m, "KP", 4);
+  bus.set_raw(m, "KpDivPos", 0);
+  bus.set_raw(m, "KD", 0);
+  bus.set_raw(m, "KdDivPos", 0);
+  bus.set_raw(m, "KI", 0);
+  bus.set_raw(m, "pwm_limit", 128);
+  bus.set_raw(m, "watchdog_ms", 1000);  // stops the motor if this program dies
+}
+
+BreakAway measure_break_away(Exercise& ex, int direction, double torque_constant_Nm_per_A) {
+  ModuleBus& bus = ex.bus();
+  const std::uint8_t m = ex.module();
+  const RegisterMap& map = bus.map();
+  const CycleRead reads[] = {{m, &map.at("encoder_position")}, {m, &map.at("motor_current")}};
+  bus.set_raw(m, "pwm_setpoint", 0);
+  bus.set_raw(m, "mode", 1);
+  ex.wait(0.2);
+  const std::int64_t start = bus.cycle({}, reads)[0];
+  BreakAway b;
+  b.direction = direction;
+  double held_current_A = 0.0;
+  for (int pwm = 1; pwm <= 127; ++pwm) {
+    const CycleWrite write[] = {{m, &map.at("pwm_setpoint"), direction * pwm}};
+    bus.cycle(write, {});
+    ex.wait(0.06);  // > 10 mechanical time constants of the unloaded motor
+    const auto values = bus.cycle({}, reads);
+    if (std::llabs(values[0] - start) >= 2) {
+      bus.set_raw(m, "pwm_setpoint", 0);
+      bus.set_raw(m, "mode", 0);
+      b.pwm = pwm - 1;
+      b.current_A = held_current_A;
+      b.torque_Nm = torque_constant_Nm_per_A * std::abs(held_current_A);
+      return b;
+    }
+    // Only a motor that has not moved at all holds the full stall current U/R.
+    if (values[0] == start) held_current_A = map.at("motor_current").to_si(values[1]);
+  }
+  bus.set_raw(m, "mode", 0);
+  throw Error(fmt::format("module 0x{:02X}: the motor did not move at PWM {}: is it blocked?", m, 127 * direction));
+}
+
+void sweep_load(Exercise& ex, double load_amplitude_Nm, const SweepOptions& options,
+                const std::function<void(double, const EfficiencySample&)>& on_sample) {
+  ModuleBus& bus = ex.bus();
+  const std::uint8_t m = ex.module();
+  const RegisterMap& map = bus.map();
+  const RegisterInfo& position = map.at("encoder_position");
+  const RegisterInfo& current = map.at("motor_current");
+  const CycleRead reads[] = {{m, &position}, {m, &current}};
+
+  // Start at the bottom of the range, in position mode.
+  bus.set(m, "position_setpoint", -options.range_rad);
+  bus.set_raw(m, "mode", 3);
+  ex.wait(1.5);
+
+  const double speed_lsb = map.at("speed_setpoint").scale;
+  for (int direction : {+1, -1}) {
+    bus.set_raw(m, "speed_setpoint", std::lround(direction * options.speed_rad_s / speed_lsb));
+    bus.set_raw(m, "mode", 2);
+    const double t_start = ex.clock().now_s();
+    for (;;) {
+      ex.wait(options.sample_period_s);
+      const auto values = bus.cycle({}, reads);
+      const double angle = position.to_si(values[0]);
+      const double t = ex.clock().now_s();
+      if (t - t_start >= options.settle_after_reversal_s) {
+        on_sample(t, EfficiencySample{load_amplitude_Nm, angle, current.to_si(values[1]), direction});
+      }
+      if (direction > 0 ? angle >= options.range_rad : angle <= -options.range_rad) break;
+      if (t - t_start > 4.0 * options.range_rad / options.speed_rad_s + 5.0) {
+        throw Error(fmt::format("module 0x{:02X}: the sweep did not reach {:+.0f} deg in time (stuck at {:.1f} deg)",
+                                m, direction * options.range_rad * 180 / 3.14159265, angle * 180 / 3.14159265));
+      }
+    }
+  }
+  // Hold where the sweep ended.
+  bus.set(m, "position_setpoint", -options.range_rad);
+  bus.set_raw(m, "mode", 3);
+}
+
+}  // namespace dofbox
