@@ -1,7 +1,6 @@
 #include "dofbox/efficiency_experiment.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -40,18 +39,30 @@ BreakAway measure_break_away(Exercise& ex, int direction, double torque_constant
   for (int pwm = 1; pwm <= 127; ++pwm) {
     const CycleWrite write[] = {{m, &map.at("pwm_setpoint"), direction * pwm}};
     bus.cycle(write, {});
-    ex.wait(0.06);  // > 10 mechanical time constants of the unloaded motor
-    const auto values = bus.cycle({}, reads);
-    if (std::llabs(values[0] - start) >= 2) {
+    ex.wait(0.05);  // > 10 mechanical time constants of the unloaded motor
+    // Several readings per step: the current sense is noisy (a few mA), and a motor
+    // that just broke away turns slowly enough to need a while for its first count.
+    double sum_A = 0.0;
+    bool moved = false;
+    constexpr int readings = 6;
+    for (int k = 0; k < readings; ++k) {
+      ex.wait(0.02);
+      const auto values = bus.cycle({}, reads);
+      moved = moved || values[0] != start;
+      sum_A += map.at("motor_current").to_si(values[1]);
+    }
+    if (moved) {
+      // The first count of motion: static friction lies between the stall torques of
+      // this PWM and the one before. The stall current is proportional to the PWM, so
+      // the midpoint is the held current scaled by (pwm - 1/2) / (pwm - 1).
       bus.set_raw(m, "pwm_setpoint", 0);
       bus.set_raw(m, "mode", 0);
       b.pwm = pwm - 1;
-      b.current_A = held_current_A;
-      b.torque_Nm = torque_constant_Nm_per_A * std::abs(held_current_A);
+      b.current_A = pwm > 1 ? held_current_A * (pwm - 0.5) / (pwm - 1.0) : 0.0;
+      b.torque_Nm = torque_constant_Nm_per_A * std::abs(b.current_A);
       return b;
     }
-    // Only a motor that has not moved at all holds the full stall current U/R.
-    if (values[0] == start) held_current_A = map.at("motor_current").to_si(values[1]);
+    held_current_A = sum_A / readings;  // stall current U / R, averaged
   }
   bus.set_raw(m, "mode", 0);
   throw Error(fmt::format("module 0x{:02X}: the motor did not move at PWM {}: is it blocked?", m, 127 * direction));

@@ -1,8 +1,9 @@
 #pragma once
 // Exercise 1's measurements on the bench (handout 5.3.1.1.1), real or simulated:
 //  * break-away: with the bar unloaded, the PWM is raised one step at a time until
-//    the encoder moves; the current just before is the stall current that static
-//    friction held, k_M i the static friction torque at the motor;
+//    the encoder moves by one count; static friction lies between the stall torques
+//    k_M i of the last PWM that held and the first that moved (the midpoint is
+//    reported: the resolution is one PWM step, 0.117 mN m at 9 V);
 //  * slow sweeps: for each load the bar goes to -range in position mode, then speed
 //    mode drives it up to +range and back down at a near-motionless speed while the
 //    encoder and the motor current are sampled.
@@ -24,7 +25,7 @@ struct SweepOptions {
 struct BreakAway {
   int direction{};                   // +1 / -1
   int pwm{};                         // the last PWM that did not move the motor
-  double current_A{};                // measured at that PWM
+  double current_A{};                // stall current midway to the next PWM step
   double torque_Nm{};                // k_M current, at the motor
 };
 
