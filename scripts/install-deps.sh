@@ -18,7 +18,7 @@ packages=(
   python3 python3-numpy python3-scipy python3-matplotlib
   octave octave-control gnuplot-nox fonts-freefont-otf
   # terminal tests
-  socat
+  socat bc
 )
 
 missing=()
