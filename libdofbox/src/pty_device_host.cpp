@@ -2,6 +2,7 @@
 
 #include "dofbox/clock.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -118,15 +119,19 @@ void PtyDeviceHost::serve() {
       break;
     }
 
-    int timeout_ms = 50;
+    // Nanosecond timeout (ppoll): a paced reply is sent when it is due, not up to a
+    // millisecond later, which would cost a paced 6-module cycle ~10 % of its rate.
+    long long timeout_ns = 50'000'000;
     if (!pending.empty()) {
-      const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(
+      const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
           pending.front().due - WallTime::now());
-      timeout_ms = static_cast<int>(std::max<long long>(0, (wait.count() + 999) / 1000));
+      timeout_ns = std::clamp<long long>(wait.count(), 0, timeout_ns);
     }
-    if (!out.empty()) timeout_ms = std::min(timeout_ms, 1);
+    if (!out.empty()) timeout_ns = std::min<long long>(timeout_ns, 1'000'000);
+    const timespec timeout{static_cast<time_t>(timeout_ns / 1'000'000'000),
+                           static_cast<long>(timeout_ns % 1'000'000'000)};
     pollfd fds[2] = {{master, POLLIN, 0}, {wake_read_fd_, POLLIN, 0}};
-    const int rc = ::poll(fds, 2, timeout_ms);
+    const int rc = ::ppoll(fds, 2, &timeout, nullptr);
     if (rc < 0 && errno != EINTR) break;
     if (fds[1].revents & POLLIN) {
       char drain[64];
