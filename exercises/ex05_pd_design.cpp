@@ -88,8 +88,12 @@ int main(int argc, char** argv) {
     const PdParameters continuous = design_pd_continuous(plant, spec);
     fmt::print("  Kp = 2 pi {:g} Hz / K = {:.4g} PWM/count, Td = {:.4g} ms\n", spec.bandwidth_Hz, continuous.Kp,
                continuous.Td_s * 1e3);
-    const PdPrediction continuous_sampled = predict_pd(plant, continuous, h);
-    print_metrics("same gains in the 264 Hz loop:", continuous_sampled.step, continuous_sampled.bandwidth_Hz);
+    if (is_stable_z(sampled_closed_loop(plant, continuous, h))) {
+      const PdPrediction continuous_sampled = predict_pd(plant, continuous, h);
+      print_metrics("same gains in the 264 Hz loop:", continuous_sampled.step, continuous_sampled.bandwidth_Hz);
+    } else {
+      fmt::print("  same gains in the 264 Hz loop: UNSTABLE\n");
+    }
 
     fmt::print("\nStep 3: design for the sampled loop (ZOH plant, firmware PD, target {:.1f} Hz = {:g} Hz + {:.0f} %)\n",
                spec.bandwidth_Hz * (1.0 + margin), spec.bandwidth_Hz, margin * 100.0);

@@ -125,8 +125,8 @@ int main(int argc, char** argv) {
       ex.step(fmt::format("step {} -> {} counts ({:.2f} deg)", start, target, amplitude * rad_per_count * 180.0 / std::numbers::pi));
       bus.set_raw(a, "position_setpoint", start);
       ex.wait(0.5);
-      const double start_position = bus.get_raw(a, "encoder_position");
-      const double pwm_before = bus.get_raw(a, "applied_pwm");
+      const double start_position = static_cast<double>(bus.get_raw(a, "encoder_position"));
+      const double pwm_before = static_cast<double>(bus.get_raw(a, "applied_pwm"));
       const CycleWrite w{a, &setpoint_reg, target};
       const BusTrace trace = record_after_write(ex, std::span(&w, 1), record_s);
       const auto ticks = per_tick(trace);
@@ -137,19 +137,21 @@ int main(int argc, char** argv) {
       PdSimulationOptions lin;
       lin.duration_s = record_s + 0.05;
       lin.substeps = 1;
-      const SimulatedStep linear = simulate_pd_step(d.plant, pd, amplitude, d.h, lin);
+      // From where the module actually rests (dry friction may leave it a count short).
+      const double travel = target - start_position;
+      const SimulatedStep linear = simulate_pd_step(d.plant, pd, travel, d.h, lin);
       PdSimulationOptions satur = lin;
       satur.clamp_pwm = true;
-      const SimulatedStep saturating = simulate_firmware_step(d.plant, d.gains, amplitude, d.h, satur);
+      const SimulatedStep saturating = simulate_firmware_step(d.plant, d.gains, travel, d.h, satur);
       auto predicted = [&](const SimulatedStep& s, std::int64_t k) {
-        if (k < 0) return double(start);
+        if (k < 0) return start_position;
         const auto i = static_cast<std::size_t>(std::min<std::int64_t>(k, static_cast<std::int64_t>(s.time_s.size()) - 1));
         return start_position + s.position_counts[i];
       };
       std::vector<double> tt, tc, y, yc;
       std::size_t saturated = 0, counted = 0;
       for (const auto& s : ticks) {
-        const double t_tick = static_cast<double>(s.tick - t0) * d.h;
+        const double t_tick = static_cast<double>(s.tick - t0) * d.h;  // firmware time base
         tt.push_back(t_tick);
         y.push_back(s.position_counts);
         if (s.tick >= t0) {
@@ -168,8 +170,8 @@ int main(int argc, char** argv) {
       o.absolute_band = 1.0;
       const StepMetrics m = step_metrics(tt, y, 0.0, start_position, target, o);
       const StepMetrics mc = step_metrics(tc, yc, 0.0, start_position, target, o);
-      const StepMetrics ml = step_metrics(linear.time_s, linear.position_counts, 0.0, 0.0, amplitude, o);
-      const StepMetrics ms = step_metrics(saturating.time_s, saturating.position_counts, 0.0, 0.0, amplitude, o);
+      const StepMetrics ml = step_metrics(linear.time_s, linear.position_counts, 0.0, 0.0, travel, o);
+      const StepMetrics ms = step_metrics(saturating.time_s, saturating.position_counts, 0.0, 0.0, travel, o);
       const double sat_fraction = counted ? double(saturated) / double(counted) : 0.0;
       fmt::print("{:>8} {:>8} | {:6.1f} {:6.1f} {:6.1f}   | {:6.1f} {:6.1f} {:6.1f}   | {:6.2f} {:6.2f} {:6.2f}   | {:>10.2f} {:>6.0f}\n",
                  amplitude, "counts", m.overshoot_pct, d.predicted_overshoot_pct, ms.overshoot_pct, m.rise_time_s * 1e3,
@@ -190,7 +192,7 @@ int main(int argc, char** argv) {
       s_rise.push_back(ms.rise_time_s);
       s_bw.push_back(ms.bandwidth_Hz);
       s_sse.push_back(ms.steady_state_error * rad_per_count);
-      (void)ml;
+      (void)ml;  // the linear metrics are ex05's (amplitude-free)
     }
     ex.progress(amplitudes.size(), amplitudes.size(), "steps");
     fmt::print("(meas: this module; lin: ex05's linear prediction; sat: same plant with the integer PD and the PWM limit)\n");
