@@ -4,6 +4,7 @@
 
 #include "dofbox/errors.hpp"
 #include "dofbox/pty_device_host.hpp"
+#include "dofbox/robot_bench.hpp"
 #include "dofbox/serial_transport.hpp"
 
 namespace dofbox {
@@ -12,13 +13,23 @@ BenchConnection::BenchConnection(const BenchOptions& options) : seed_(options.se
   codec_ = make_codec(options.dialect);
   if (options.port.empty()) {
     auto clock = std::make_unique<SimulatedClock>();
-    SimulatedBenchOptions bench_options;
-    bench_options.modules = options.simulated_modules;
-    bench_options.seed = options.seed;
-    simulated_bench_ = std::make_unique<SimulatedBench>(nominal_module_parameters(), *clock, bench_options);
+    I2cTarget* target = nullptr;
+    if (options.robot.empty()) {
+      SimulatedBenchOptions bench_options;
+      bench_options.modules = options.simulated_modules;
+      bench_options.seed = options.seed;
+      simulated_bench_ = std::make_unique<SimulatedBench>(nominal_module_parameters(), *clock, bench_options);
+      target = simulated_bench_.get();
+    } else {
+      RobotBenchOptions robot_options;
+      robot_options.seed = options.seed;
+      robot_bench_ = std::make_unique<RobotBench>(load_robot_description(options.robot), nominal_module_parameters(),
+                                                  *clock, robot_options);
+      target = robot_bench_.get();
+    }
     PtyDeviceHostOptions host_options;
     host_options.simulated_clock = clock.get();  // simulated time: wire time advances it
-    host_ = std::make_unique<PtyDeviceHost>(*codec_, *simulated_bench_, FaultPlan{}, host_options);
+    host_ = std::make_unique<PtyDeviceHost>(*codec_, *target, FaultPlan{}, host_options);
     port_ = host_->port();
     clock_ = std::move(clock);
   } else {
@@ -39,6 +50,7 @@ BenchConnection::~BenchConnection() {
   client_.reset();
   serial_.reset();
   host_.reset();
+  robot_bench_.reset();
 }
 
 std::string BenchConnection::bench_name() const { return simulated() ? "simulated" : port_; }

@@ -18,6 +18,7 @@
 namespace dofbox {
 
 class PtyDeviceHost;
+class RobotBench;
 class SerialTransport;
 
 struct BenchOptions {
@@ -27,6 +28,10 @@ struct BenchOptions {
   double timeout_ms{50.0};      // per transaction attempt
   int retries{2};
   std::string dialect{"checked"};  // "checked" (CRC-8) or "devantech" (plain)
+  /// Simulated bench only: a robot file (data/robots/*.toml). Non-empty: instead of the
+  /// six loose modules, the simulated robot (RobotBench: every joint a full simulated
+  /// module in MuJoCo) answers at the robot file's I2C addresses.
+  std::string robot;
 };
 
 class BenchConnection {
@@ -38,7 +43,7 @@ class BenchConnection {
   BenchConnection(const BenchConnection&) = delete;
   BenchConnection& operator=(const BenchConnection&) = delete;
 
-  bool simulated() const { return simulated_bench_ != nullptr; }
+  bool simulated() const { return simulated_bench_ != nullptr || robot_bench_ != nullptr; }
   /// The serial port in use (the pseudo-terminal's slave path when simulated).
   const std::string& port() const { return port_; }
   /// "simulated" or the port the user gave: what provenance records.
@@ -47,12 +52,15 @@ class BenchConnection {
   ModuleBus& bus() { return *bus_; }
   /// The simulated modules (ground truth, fixture actions); nullptr at a real bench.
   SimulatedBench* simulated_bench() { return simulated_bench_.get(); }
+  /// The simulated robot (BenchOptions::robot); nullptr otherwise.
+  RobotBench* robot_bench() { return robot_bench_.get(); }
   std::uint64_t seed() const { return seed_; }
 
  private:
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<TranslatorCodec> codec_;
   std::unique_ptr<SimulatedBench> simulated_bench_;
+  std::unique_ptr<RobotBench> robot_bench_;
   std::unique_ptr<PtyDeviceHost> host_;
   std::unique_ptr<SerialTransport> serial_;
   std::unique_ptr<TranslatorClient> client_;
