@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Exercise 8: joint angles over time (commanded and reached, forwards and backwards),
+inverse-dynamics torques, and the movement sequence as stick figures at several phases.
+
+    "$(scripts/python_with_matplotlib.sh)" scripts/plot_ex08.py [result-folder]
+"""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import numpy as np  # noqa: E402
+
+import plot_common as pc  # noqa: E402
+
+
+def modules(run):
+    return [c[: -len("_cmd_rad")] for c in run.columns if c.endswith("_cmd_rad")]
+
+
+def main():
+    run = pc.load_run(pc.folder_argument("ex08_joint_trajectory", __doc__.splitlines()[0]))
+    d = run.data
+    names = modules(run)
+    period = run.summary["parameters"]["period_s"]
+    for direction, label in ((0, "forwards"), (1, "backwards")):
+        s = d["direction"] == direction
+        fig, (ax, axt) = pc.figure(nrows=2, sharex=True, figsize=(9, 7))
+        for i, m in enumerate(names):
+            c = f"C{i}"
+            ax.plot(d["time_s"][s], np.degrees(d[f"{m}_cmd_rad"][s]), "--", color=c, lw=1)
+            ax.plot(d["time_s"][s], np.degrees(d[f"{m}_angle_rad"][s]), color=c, label=m)
+            axt.plot(d["time_s"][s], d[f"{m}_torque_id_Nm"][s], color=c, lw=0.8)
+        ax.axhline(90, color="0.5", ls=":")
+        ax.axhline(-90, color="0.5", ls=":")
+        ax.set_title(f"gait {run.summary['parameters']['gait']}, {label}: commanded (dashed) and reached angles")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("joint angle [deg]")
+        ax.legend(fontsize=7, ncol=6)
+        axt.axhline(1.0, color="r", ls=":")
+        axt.axhline(-1.0, color="r", ls=":")
+        axt.set_title("joint torque from inverse dynamics (mj_inverse); limit ~1 N m dotted", fontsize=9)
+        axt.set_xlabel("time [s]")
+        axt.set_ylabel("torque [N m]")
+        for a in (ax, axt):
+            a.grid(True, alpha=0.3)
+        fig.tight_layout(rect=(0, 0.03, 1, 1))
+        pc.save(fig, run, f"joint_angles_{label}")
+
+        # Stick figures: each module a segment between its two ends, at 8 phases of the
+        # first period, stacked with a vertical offset.
+        fig, ax = pc.figure(figsize=(9, 8))
+        t = d["time_s"][s]
+        for k, phase in enumerate(np.linspace(0.0, 1.0, 9)):
+            i = int(np.argmin(np.abs(t - phase * period)))
+            offset = -k * 120.0
+            for j, m in enumerate(names):
+                xa, za = d[f"{m}_xa_m"][s][i] * 1e3, d[f"{m}_za_m"][s][i] * 1e3
+                xb, zb = d[f"{m}_xb_m"][s][i] * 1e3, d[f"{m}_zb_m"][s][i] * 1e3
+                ax.plot([xa, xb], [za + offset, zb + offset], "-o", color=f"C{j}", lw=4, ms=3)
+            ax.axhline(offset, color="0.7", lw=0.8)
+            ax.text(ax.get_xlim()[0] if k else xa - 80, offset + 60, f"t = {phase:.3g} T", fontsize=8)
+        ax.set_title(f"movement sequence, {label} (side view, one period T = {period:g} s, rows offset by 120 mm)")
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("z [mm] (offset per row)")
+        ax.set_aspect("equal")
+        fig.tight_layout(rect=(0, 0.03, 1, 1))
+        pc.save(fig, run, f"sequence_{label}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# ex07 (both designs) and ex08 in --quick mode on the simulated robot: results written,
+# key results present and plausible, MJCF exported, plot scripts draw their PNGs.
+set -euo pipefail
+BIN=$1
+SRC=$2
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+"$BIN/ex07_robot_design" --quick --yes --out "$OUT" > "$OUT/ex07.txt"
+grep -q "mass 1.110 kg" "$OUT/ex07.txt"
+test -s "$OUT/ex07_robot_design/robot.xml"
+grep -q '"joint_count"' "$OUT/ex07_robot_design/summary.json"
+"$BIN/ex07_robot_design" --quick --yes --robot "$SRC/data/robots/dog.toml" --out "$OUT/dog" > "$OUT/dog.txt"
+grep -q "design dog" "$OUT/dog.txt"
+"$BIN/ex08_joint_trajectory" --quick --yes --out "$OUT" > "$OUT/ex08.txt"
+grep -q "within limits: angles yes, speeds yes" "$OUT/ex08.txt"
+python3 - "$OUT/ex08_joint_trajectory/summary.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))["results"]
+assert r["displacement_forwards"]["value"] > 0.02, r["displacement_forwards"]
+assert r["displacement_backwards"]["value"] < -0.02, r["displacement_backwards"]
+PY
+if PY=$("$SRC/scripts/python_with_matplotlib.sh" 2>/dev/null); then
+  "$PY" "$SRC/scripts/plot_ex07.py" "$OUT/ex07_robot_design" > /dev/null
+  "$PY" "$SRC/scripts/plot_ex08.py" "$OUT/ex08_joint_trajectory" > /dev/null
+  test -s "$OUT/ex07_robot_design/figures/design_views.png"
+  test -s "$OUT/ex08_joint_trajectory/figures/sequence_backwards.png"
+fi
+echo "ex07/ex08 CLI: ok"
