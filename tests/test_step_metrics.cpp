@@ -1,0 +1,42 @@
+#include "dofbox/step_metrics.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "dofbox/errors.hpp"
+
+using namespace dofbox;
+
+TEST(StepMetrics, FirstOrderResponse) {
+  const double T = 0.01;
+  std::vector<double> t, y;
+  for (int i = 0; i <= 4000; ++i) {
+    t.push_back(i * 1e-4);
+    y.push_back(2.0 + 3.0 * (1.0 - std::exp(-t.back() / T)));
+  }
+  const StepMetrics m = step_metrics(t, y, 0.0, 2.0, 5.0);
+  EXPECT_NEAR(m.time_constant_s, T, 1e-5);
+  EXPECT_NEAR(m.bandwidth_Hz, 1.0 / (2.0 * std::numbers::pi * T), 0.02);
+  EXPECT_NEAR(m.rise_time_s, T * std::log(9.0), 1e-5);
+  EXPECT_NEAR(m.settling_time_s, T * std::log(50.0), 2e-4);
+  EXPECT_NEAR(m.overshoot_pct, 0.0, 1e-12);
+  EXPECT_NEAR(m.steady_state_error, 0.0, 1e-6);
+}
+
+TEST(StepMetrics, SecondOrderOvershootAndNegativeSteps) {
+  const double zeta = 0.5, wn = 100.0;
+  const double wd = wn * std::sqrt(1 - zeta * zeta);
+  std::vector<double> t, y;
+  for (int i = 0; i <= 5000; ++i) {
+    const double ti = i * 1e-4;
+    t.push_back(ti);
+    const double s = 1.0 - std::exp(-zeta * wn * ti) * (std::cos(wd * ti) + zeta * wn / wd * std::sin(wd * ti));
+    y.push_back(-s);  // a step from 0 to -1
+  }
+  const StepMetrics m = step_metrics(t, y, 0.0, 0.0, -1.0);
+  EXPECT_NEAR(m.overshoot_pct, 100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)), 0.05);
+  EXPECT_THROW(step_metrics(t, y, 0.0, 1.0, 1.0), RangeError);
+}
