@@ -51,7 +51,12 @@ int main(int argc, char** argv) {
           bus.set_raw(a, "position_setpoint", 0);
           bus.set_raw(a, "mode", static_cast<int>(ControlMode::position));
         }
-        // The plan.
+        // The plan. With --yes and no plan (the lab's regeneration) a default
+        // demonstration runs instead of the keyboard.
+        if (run_plan.empty() && o.yes) {
+          run_plan = "forward:3,stop:0.5,backward:3";
+          std::cout << "no --run plan with --yes: running " << run_plan << "\n";
+        }
         std::vector<std::pair<std::string, double>> plan;
         std::stringstream ss(run_plan);
         for (std::string item; std::getline(ss, item, ',');) {
