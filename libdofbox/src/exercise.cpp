@@ -124,13 +124,17 @@ ResultWriter& Exercise::results() {
 }
 
 void Exercise::wait(double duration_s) {
-  // Wall-clock waits are cut in slices so that Ctrl-C is seen promptly.
+  // A long wait is cut into slices with a bus read between them: it keeps the module
+  // watchdog fed (armed so that a crashed program stops the motor) and lets Ctrl-C
+  // be seen promptly. Short waits (sampling periods) cost no transaction.
+  constexpr double keep_alive_period_s = 0.05;
   double left = duration_s;
   while (left > 0.0) {
     check_interrupt();
-    const double slice = bench_->simulated() ? left : std::min(left, 0.05);
+    const double slice = std::min(left, keep_alive_period_s);
     clock().sleep_for(slice);
     left -= slice;
+    if (left > 0.0) bus().get_raw(module_, "status");
   }
   check_interrupt();
 }

@@ -78,7 +78,8 @@ class Exercise {
   const ResultFolder& folder() const { return *folder_; }
 
   /// Waits `duration_s` on the bench's clock (simulated time on the simulated bench),
-  /// checking for Ctrl-C.
+  /// checking for Ctrl-C; reads the module under test every 50 ms meanwhile so that
+  /// its watchdog does not stop the motor during a long wait.
   void wait(double duration_s);
   /// The simulated bench, or nullptr at a real bench.
   SimulatedBench* simulated() { return bench_->simulated_bench(); }
