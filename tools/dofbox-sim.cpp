@@ -34,6 +34,8 @@
 #include "dofbox/interrupt.hpp"
 #include "dofbox/module_parameters.hpp"
 #include "dofbox/pty_device_host.hpp"
+#include "dofbox/robot_bench.hpp"
+#include "dofbox/robot_description.hpp"
 #include "dofbox/simulated_bench.hpp"
 #include "dofbox/translator_codec.hpp"
 #include "dofbox/translator_device.hpp"
@@ -63,8 +65,7 @@ struct SimOptions {
   std::size_t hang_up_after{0};
   std::size_t reset_after{0};
   std::uint32_t fault_seed{42};
-  // The robot variant (a simulated MuJoCo robot as the I2cTarget) will add
-  // `std::string robot;` here and a branch in make_target() below.
+  std::string robot;  // a robot file: serve the simulated MuJoCo robot instead
 };
 
 std::uint8_t parse_address(const std::string& text) {
@@ -95,17 +96,30 @@ double parse_number(const std::string& text, const char* what) {
   return value;
 }
 
-// What the translator talks to. Today: the simulated bench; the robot variant will
-// return its own I2cTarget here (and the fixture commands then say "not available").
+// What the translator talks to: the simulated bench of single modules, or (--robot)
+// the simulated MuJoCo robot, whose modules answer at the robot file's addresses. The
+// bench's fixture commands then answer "not available"; `robot` reports its position.
 struct SimTarget {
   std::unique_ptr<Clock> clock;
   std::unique_ptr<SimulatedBench> bench;
-  I2cTarget& target() { return *bench; }
+  std::unique_ptr<RobotBench> robot;
+  I2cTarget& target() { return robot ? static_cast<I2cTarget&>(*robot) : *bench; }
+  void catch_up() {
+    if (robot) robot->catch_up();
+    else bench->catch_up();
+  }
 };
 
 SimTarget make_target(const SimOptions& o) {
   SimTarget t;
   t.clock = std::make_unique<ScaledWallClock>(o.speed);
+  if (!o.robot.empty()) {
+    RobotBenchOptions robot_options;
+    robot_options.seed = o.seed;
+    t.robot = std::make_unique<RobotBench>(load_robot_description(o.robot), nominal_module_parameters(),
+                                           *t.clock, robot_options);
+    return t;
+  }
   SimulatedBenchOptions bench_options;
   bench_options.modules = o.modules;
   bench_options.seed = o.seed;
@@ -157,8 +171,29 @@ class Controller {
     if (w.size() != n) throw Error(fmt::format("usage: {}", usage));
   }
 
+  std::string dispatch_robot(const std::vector<std::string>& w) {
+    const std::string& cmd = w[0];
+    RobotBench& robot = *target_.robot;
+    if (cmd == "help") return "ok commands (robot): robot | time | modules | quit";
+    if (cmd == "quit") return "ok bye";
+    if (cmd == "time") return fmt::format("ok time {:.6f} s", robot.clock().now_s());
+    if (cmd == "modules") {
+      std::string out = "ok modules";
+      for (auto a : robot.addresses()) out += fmt::format(" 0x{:02X}", a);
+      return out;
+    }
+    if (cmd == "robot") {
+      expect_args(w, 1, "robot");
+      Eigen::Vector3d com;
+      robot.with_world([&](RobotWorld& world, std::vector<ModuleJointDrive*>&) { com = world.centre_of_mass_m(); });
+      return fmt::format("ok robot centre_of_mass {:.6f} {:.6f} {:.6f} m", com.x(), com.y(), com.z());
+    }
+    throw Error(fmt::format("'{}' is not available with --robot (commands: robot, time, modules, quit)", cmd));
+  }
+
   std::string dispatch(const std::vector<std::string>& w) {
     const std::string& cmd = w[0];
+    if (target_.robot) return dispatch_robot(w);
     SimulatedBench& bench = *target_.bench;
     if (cmd == "help") {
       return "ok commands: inertia ADDR KG_M2 | bar ADDR NM|off | obstacle ADDR DEG|off | push ADDR NEWTON | "
@@ -338,12 +373,15 @@ int serve(const SimOptions& o) {
   int listen_fd = -1;
   if (!o.control.empty()) listen_fd = open_control_socket(o.control);
 
-  fmt::print("dofbox-sim: serving {} modules on {}\n", target.bench->addresses().size(), host.port());
+  const std::vector<std::uint8_t> addresses =
+      target.robot ? target.robot->addresses() : target.bench->addresses();
+  fmt::print("dofbox-sim: serving {} modules{} on {}\n", addresses.size(),
+             target.robot ? " of the simulated robot " + o.robot : std::string(), host.port());
   if (!o.link.empty()) fmt::print("dofbox-sim: linked as {}\n", o.link);
   if (listen_fd >= 0) fmt::print("dofbox-sim: control socket {}\n", o.control);
   fmt::print("dofbox-sim: dialect {}, {}, speed {}x, modules at 0x{:02X}..0x{:02X}, seed {}\n", codec->name(),
-             o.pace ? "paced at 115200 baud / 100 kHz I2C" : "unpaced", o.speed, target.bench->addresses().front(),
-             target.bench->addresses().back(), o.seed);
+             o.pace ? "paced at 115200 baud / 100 kHz I2C" : "unpaced", o.speed, addresses.front(),
+             addresses.back(), o.seed);
   std::fflush(stdout);
 
   Controller controller(target, host);
@@ -363,7 +401,7 @@ int serve(const SimOptions& o) {
     const int rc = ::poll(fds.data(), fds.size(), 100);
     // Keep the modules near the present while idle, so one late transaction never has
     // to simulate a long pause at once.
-    target.bench->catch_up();
+    target.catch_up();
     if (rc < 0) {
       if (errno == EINTR) continue;
       fmt::print(stderr, "dofbox-sim: poll: {}\n", std::strerror(errno));
@@ -423,6 +461,7 @@ int main(int argc, char** argv) {
                "pseudo-terminal. Prints the port on the first line; fixture commands on stdin or --control "
                "(docs/protocol.md, \"dofbox-sim\")."};
   SimOptions o;
+  app.add_option("--robot", o.robot, "serve the simulated robot of this file (data/robots/*.toml) instead of single modules");
   app.add_option("--modules", o.modules, "number of modules, at I2C 0x10 upwards (1..16)")->capture_default_str();
   app.add_option("--seed", o.seed, "module i is drawn with seed + i")->capture_default_str();
   app.add_option("--dialect", o.dialect, "translator dialect")
