@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include "dofbox/module_load.hpp"
 #include "dofbox/interrupt.hpp"
 #include "dofbox/robot_bench.hpp"
 #include "dofbox/robot_exercise.hpp"
@@ -46,7 +47,7 @@ double hold_torque(const RobotWorld& world, std::size_t k, bool distal) {
     }
     if (below != distal) continue;
     const Eigen::Vector3d r = Eigen::Vector3d(d.xipos[3 * b], d.xipos[3 * b + 1], d.xipos[3 * b + 2]) - anchor;
-    const Eigen::Vector3d f(0.0, 0.0, -m.body_mass[b] * 9.81);
+    const Eigen::Vector3d f(0.0, 0.0, -m.body_mass[b] * kGravity_m_s2);
     tau += axis.dot(r.cross(f));
   }
   return -tau;  // the joint supplies the opposite of gravity's torque

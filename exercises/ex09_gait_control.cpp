@@ -42,15 +42,7 @@ int main(int argc, char** argv) {
         for (const RobotModule& m : robot.modules) addresses.push_back(static_cast<std::uint8_t>(m.i2c_address));
         std::cout << fmt::format("bench: {} (port {}), robot {} ({} modules)\n", bench->bench_name(), bench->port(),
                                  robot.name, addresses.size());
-        const RobotModuleGains g;
-        for (std::uint8_t a : addresses) {
-          for (auto [name, v] : {std::pair<const char*, int>{"KP", g.KP}, {"KpDivPos", g.KpDivPos}, {"KD", g.KD},
-                                 {"KdDivPos", g.KdDivPos}, {"KI", g.KI}, {"KiDivPos", g.KiDivPos}}) {
-            bus.set_raw(a, name, v);
-          }
-          bus.set_raw(a, "position_setpoint", 0);
-          bus.set_raw(a, "mode", static_cast<int>(ControlMode::position));
-        }
+        program_robot_gains(bus, addresses);
         // The plan. With --yes and no plan (the lab's regeneration) a default
         // demonstration runs instead of the keyboard.
         if (run_plan.empty() && o.yes) {

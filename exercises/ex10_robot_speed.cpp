@@ -227,15 +227,7 @@ int main(int argc, char** argv) {
           Clock& clock = bench->clock();
           PersonOperator op(std::cin, std::cout, o.yes);
           for (const RobotModule& m : robot.modules) addresses.push_back(static_cast<std::uint8_t>(m.i2c_address));
-          const RobotModuleGains g;
-          for (std::uint8_t a : addresses) {
-            for (auto [name, v] : {std::pair<const char*, int>{"KP", g.KP}, {"KpDivPos", g.KpDivPos}, {"KD", g.KD},
-                                   {"KdDivPos", g.KdDivPos}, {"KI", g.KI}, {"KiDivPos", g.KiDivPos}}) {
-              bus.set_raw(a, name, v);
-            }
-            bus.set_raw(a, "position_setpoint", 0);
-            bus.set_raw(a, "mode", static_cast<int>(ControlMode::position));
-          }
+          program_robot_gains(bus, addresses);
           const RegisterInfo* sp = bus.map().find("position_setpoint");
           auto play = [&](GaitDirection dir, double periods) {
             const double t0 = clock.now_s();

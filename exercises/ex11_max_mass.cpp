@@ -23,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "dofbox/module_load.hpp"
 #include "dofbox/bench_connection.hpp"
 #include "dofbox/bench_operator.hpp"
 #include "dofbox/interrupt.hpp"
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
         const Gait gait = load_gait(o.gait, robot);
         const double T = gait.period_s;
         const int periods = o.quick ? 3 : 5;
-        const double g = 9.81;
+        const double g = kGravity_m_s2;
         const bool simulated = o.port.empty();
         const MjcfOptions base_mjcf;
         const double m_robot = robot_mass_kg(robot, module, base_mjcf);
@@ -116,15 +117,7 @@ int main(int argc, char** argv) {
           ModuleBus& bus = bench->bus();
           Clock& clock = bench->clock();
           for (const RobotModule& m : robot.modules) addresses.push_back(static_cast<std::uint8_t>(m.i2c_address));
-          const RobotModuleGains gains;
-          for (std::uint8_t a : addresses) {
-            for (auto [name, v] : {std::pair<const char*, int>{"KP", gains.KP}, {"KpDivPos", gains.KpDivPos},
-                                   {"KD", gains.KD}, {"KdDivPos", gains.KdDivPos}, {"KI", gains.KI}, {"KiDivPos", gains.KiDivPos}}) {
-              bus.set_raw(a, name, v);
-            }
-            bus.set_raw(a, "position_setpoint", 0);
-            bus.set_raw(a, "mode", static_cast<int>(ControlMode::position));
-          }
+          program_robot_gains(bus, addresses);
           const RegisterInfo* sp = bus.map().find("position_setpoint");
           static PersonOperator op(std::cin, std::cout, o.yes);
           trial = [&, sp](double mass) {

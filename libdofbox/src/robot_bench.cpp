@@ -121,4 +121,15 @@ std::vector<std::uint8_t> RobotBench::addresses() const {
   return out;
 }
 
+void program_robot_gains(ModuleBus& bus, std::span<const std::uint8_t> addresses, const RobotModuleGains& gains) {
+  for (std::uint8_t a : addresses) {
+    for (auto [name, v] : {std::pair<const char*, int>{"KP", gains.KP}, {"KpDivPos", gains.KpDivPos}, {"KD", gains.KD},
+                           {"KdDivPos", gains.KdDivPos}, {"KI", gains.KI}, {"KiDivPos", gains.KiDivPos}}) {
+      bus.set_raw(a, name, v);
+    }
+    bus.set_raw(a, "position_setpoint", 0);
+    bus.set_raw(a, "mode", static_cast<int>(ControlMode::position));
+  }
+}
+
 }  // namespace dofbox

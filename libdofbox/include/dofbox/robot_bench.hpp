@@ -12,9 +12,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <vector>
 
 #include "dofbox/clock.hpp"
+#include "dofbox/module_bus.hpp"
 #include "dofbox/robot_description.hpp"
 #include "dofbox/robot_gait.hpp"
 #include "dofbox/robot_module_drive.hpp"
@@ -48,6 +50,12 @@ struct RobotModuleGains {
   int KiDivPos{0};
   int pwm_limit{128};
 };
+
+/// Over the bus (real or simulated robot): writes `gains` into each module's PID
+/// registers, sets the position setpoint to 0 and enters position mode. Throws as
+/// ModuleBus does.
+void program_robot_gains(ModuleBus& bus, std::span<const std::uint8_t> addresses,
+                         const RobotModuleGains& gains = {});
 
 /// Writes the gains and enters position mode with the setpoint at the present angle,
 /// directly into the module's firmware (in-process; a program at the bench does the
