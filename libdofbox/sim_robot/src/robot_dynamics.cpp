@@ -12,6 +12,33 @@
 
 namespace dofbox {
 
+namespace {
+
+template <typename T>
+void copy_n(const T* from, int n, T* to) {
+  std::copy(from, from + n, to);
+}
+
+// What mj_forward reads of `from` (the state, the inputs and the solver's warm start),
+// copied into `to`. mj_copyData would copy the whole arena as well (contacts and
+// constraint rows for njmax / nconmax: megabytes per call, 3/4 of ex08's run time);
+// mj_forward recomputes all of that from these fields, with the same result.
+void copy_state(const mjModel& m, const mjData& from, mjData* to) {
+  to->time = from.time;
+  copy_n(from.qpos, m.nq, to->qpos);
+  copy_n(from.qvel, m.nv, to->qvel);
+  copy_n(from.act, m.na, to->act);
+  copy_n(from.qacc_warmstart, m.nv, to->qacc_warmstart);
+  copy_n(from.ctrl, m.nu, to->ctrl);
+  copy_n(from.qfrc_applied, m.nv, to->qfrc_applied);
+  copy_n(from.xfrc_applied, 6 * m.nbody, to->xfrc_applied);
+  copy_n(from.mocap_pos, 3 * m.nmocap, to->mocap_pos);
+  copy_n(from.mocap_quat, 4 * m.nmocap, to->mocap_quat);
+  copy_n(from.userdata, m.nuserdata, to->userdata);
+}
+
+}  // namespace
+
 void compute_forward(RobotWorld& world) { mj_forward(&world.model(), &world.data()); }
 
 double gravity_hold_torque_Nm(const RobotWorld& world, std::size_t k, bool distal) {
@@ -83,11 +110,11 @@ std::vector<double> PlannedInverseDynamics::torques_Nm(const RobotWorld& world, 
   const mjModel& m = world.model();
   const int nv = m.nv;
   // The simulated state as it stands: its contacts and their forces.
-  mj_copyData(actual_, &m, &world.data());
+  copy_state(m, world.data(), actual_);
   mj_forward(&m, actual_);
 
   // The planned pose: the base (and payload) as simulated, the joints as planned.
-  mj_copyData(planned_, &m, &world.data());
+  copy_state(m, world.data(), planned_);
   for (std::size_t j = 0; j < n; ++j) {
     planned_->qpos[joint_qpos_[j]] = q[j];
     planned_->qvel[joint_dofs_[j]] = qd[j];
