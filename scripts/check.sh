@@ -34,7 +34,9 @@ fi
 build="${DOFBOX_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 # The cache keeps DOFBOX_SANITIZE when build.sh configures again. Benchmarks are not
 # part of ctest, so the sanitized build leaves them out.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+generator=()  # Ninja for a new folder, as build.sh does
+if [ ! -e "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DDOFBOX_SANITIZE=address,undefined -DDOFBOX_BUILD_BENCH=OFF >/dev/null
 DOFBOX_BUILD_DIR="$build" "$root/scripts/build.sh"
 

@@ -10,7 +10,7 @@ esac
 
 packages=(
   # build
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   # C++ libraries
   libeigen3-dev libboost-dev libboost-system-dev libfmt-dev libcli11-dev
   libmatio-dev libtomlplusplus-dev nlohmann-json3-dev
