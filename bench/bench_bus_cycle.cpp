@@ -8,11 +8,22 @@
 //  (c) pipelined, paced: ModuleBus::submit_cycle / complete_cycle with 2 cycles in flight,
 //      ratio to the overlapped wire limit (cycles back to back, WirePacer; target >= 0.95);
 //  (d) single stop-and-wait transactions, paced: the same 12 transactions one
-//      TranslatorClient::transact at a time, ratio to their summed wire time (target >= 0.90).
+//      TranslatorClient::transact at a time, ratio to their summed wire time (target >= 0.90);
+//  (e) the pseudo-terminal's own floor: SerialTransport round trips of the same frame
+//      sizes against a thread that answers at once on the master (no device, no pacing).
+//      Every stop-and-wait transaction crosses the PTY twice (request, reply), through the
+//      kernel's tty work queue each way; that time is the simulation's, not the wire's,
+//      and (d) cannot beat 1 / (wire time + PTY round trip).
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <vector>
+
+#include <poll.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -21,6 +32,7 @@
 #include "dofbox/bus/module_bus.hpp"
 #include "dofbox/module/module_parameters.hpp"
 #include "dofbox/sim/pty_device_host.hpp"
+#include "dofbox/sim/pseudo_terminal.hpp"
 #include "dofbox/bus/serial_transport.hpp"
 #include "dofbox/sim/simulated_bench.hpp"
 #include "dofbox/bus/translator_client.hpp"
@@ -152,6 +164,45 @@ double stop_and_wait_limit_hz(const TranslatorCodec& codec, int modules) {
   return 1.0 / (modules * one);
 }
 
+/// Median round trip [s] of `out` bytes from SerialTransport to a thread on the PTY's
+/// master that answers with `back` bytes as soon as a whole request has arrived.
+double pty_round_trip_s(std::size_t out, std::size_t back, double seconds) {
+  PseudoTerminal pty;
+  std::atomic<bool> stop{false};
+  std::thread answerer([&] {
+    std::vector<std::uint8_t> buffer(256), reply(back, 0x5A);
+    std::size_t have = 0;
+    while (!stop.load()) {
+      pollfd p{pty.master_fd(), POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      const ssize_t n = ::read(pty.master_fd(), buffer.data(), buffer.size());
+      if (n <= 0) continue;
+      have += static_cast<std::size_t>(n);
+      while (have >= out) {
+        have -= out;
+        [[maybe_unused]] auto w = ::write(pty.master_fd(), reply.data(), reply.size());
+      }
+    }
+  });
+  std::vector<double> trips;
+  {
+    SerialTransport serial(pty.slave_path());
+    std::vector<std::uint8_t> request(out, 0xA5), answer(back);
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds) {
+      const auto t0 = std::chrono::steady_clock::now();
+      serial.write(request);
+      std::size_t got = 0;
+      while (got < back) got += serial.read_some(std::span(answer).subspan(got), 1000.0);
+      trips.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  stop = true;
+  answerer.join();
+  std::nth_element(trips.begin(), trips.begin() + static_cast<std::ptrdiff_t>(trips.size() / 2), trips.end());
+  return trips[trips.size() / 2];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,5 +240,16 @@ int main(int argc, char** argv) {
   fmt::print("(d) single stop-and-wait transactions, paced: {:.1f} x {} per s ({:.0f} transactions/s); wire limit "
              "{:.1f} x {} per s\n", single.rate(), 2 * modules, single.rate() * 2 * modules, single_limit, 2 * modules);
   fmt::print("stop-and-wait transactions / wire limit: {:.3f} (target >= 0.90)\n", single.rate() / single_limit);
+  const double trip_w = pty_round_trip_s(codec->request_size(w), codec->reply_size(w), 1.0);
+  const double trip_r = pty_round_trip_s(codec->request_size(r), codec->reply_size(r), 1.0);
+  const double per_cycle_s = 1.0 / single.rate();
+  const double wire_cycle_s = 1.0 / single_limit;
+  const double floor_cycle_s = wire_cycle_s + modules * (trip_w + trip_r);
+  fmt::print("(e) bare PTY round trip (median, no device): {:.0f} us (write frame), {:.0f} us (read frame); "
+             "stop-and-wait limit with it {:.1f} x {} per s\n", 1e6 * trip_w, 1e6 * trip_r, 1.0 / floor_cycle_s,
+             2 * modules);
+  fmt::print("stop-and-wait transactions / (wire + bare PTY) limit: {:.3f}; time per transaction beyond the wire "
+             "{:.0f} us, of which the bare PTY {:.0f} us\n", floor_cycle_s / per_cycle_s,
+             1e6 * (per_cycle_s - wire_cycle_s) / (2 * modules), 1e6 * (trip_w + trip_r) / 2);
   return 0;
 }
