@@ -40,3 +40,24 @@ TEST(StepMetrics, SecondOrderOvershootAndNegativeSteps) {
   EXPECT_NEAR(m.overshoot_pct, 100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)), 0.05);
   EXPECT_THROW(step_metrics(t, y, 0.0, 1.0, 1.0), RangeError);
 }
+
+// A joint with a friction deadband starts one count past its old setpoint and stops one
+// count short of the new one (ex06's 10-count step, seed 1: -4 -> 4 for -5 -> 5). The rise
+// time is taken on the response's own travel, so it is the exponential's T ln 9 (as
+// Matlab's stepinfo would say), not "never reached 90 % of the command".
+TEST(StepMetrics, RiseTimeOnTheResponsesOwnTravel) {
+  const double T = 0.02;
+  std::vector<double> t, y;
+  for (int i = 0; i <= 4000; ++i) {
+    t.push_back(i * 1e-4);
+    y.push_back(-4.0 + 8.0 * (1.0 - std::exp(-t.back() / T)));
+  }
+  const StepMetrics m = step_metrics(t, y, 0.0, -5.0, 5.0);
+  EXPECT_NEAR(m.rise_time_s, T * std::log(9.0), 1e-5);
+  EXPECT_NEAR(m.steady_state_error, 1.0, 1e-3);  // still measured against the command
+
+  // A response that moved away from the target has no rise time.
+  std::vector<double> away(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i) away[i] = -4.0 - (y[i] + 4.0);
+  EXPECT_TRUE(std::isnan(step_metrics(t, away, 0.0, -5.0, 5.0).rise_time_s));
+}

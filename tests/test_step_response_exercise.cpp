@@ -121,5 +121,5 @@ TEST(StepResponseExercise, PlausibilityTripsOnABadRun) {
   EXPECT_EQ(failed, (std::vector<std::string>{"step3_bandwidth_hz", "step3_rise_time_s", "step300_overshoot_pct",
                                               "step300_rise_time_s", "step300_steady_state_error_counts",
                                               "smallest_step_vs_ex05"}));
-  EXPECT_NE(p.reasons()[1].find("never rose"), std::string::npos);
+  EXPECT_NE(p.reasons()[1].find("never rose towards its setpoint"), std::string::npos);
 }

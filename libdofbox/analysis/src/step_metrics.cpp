@@ -59,9 +59,20 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> y, d
     if (t[i] >= t_step) z_peak = std::max(z_peak, z[i]);
   m.peak = initial + z_peak * step;
   m.overshoot_pct = std::max(0.0, (z_peak - 1.0) * 100.0);
-  const double t10 = first_crossing(t, z, t_step, 0.1);
-  const double t90 = first_crossing(t, z, t_step, 0.9);
-  m.rise_time_s = t90 - t10;
+  // Rise time on the response's own travel, from where it stood when the step came to
+  // its final value (the usual definition, as Matlab's stepinfo): a real joint starts
+  // and stops within its friction deadband of the setpoints (ex05's 1 count), so 90 % of
+  // the commanded travel may never be reached by a response that has plainly risen.
+  double y0 = y.front();
+  for (std::size_t i = 0; i < t.size() && t[i] <= t_step; ++i) y0 = y[i];
+  const double travel = m.final_value - y0;
+  if (travel * step > 0.0) {  // moved in the commanded direction
+    std::vector<double> zr(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) zr[i] = (y[i] - y0) / travel;
+    m.rise_time_s = first_crossing(t, zr, t_step, 0.9) - first_crossing(t, zr, t_step, 0.1);
+  } else {
+    m.rise_time_s = kNaN;
+  }
   const double t63 = first_crossing(t, z, t_step, 1.0 - std::exp(-1.0));
   m.time_constant_s = t63 - t_step;
   m.bandwidth_Hz = 1.0 / (2.0 * std::numbers::pi * m.time_constant_s);

@@ -83,10 +83,12 @@ void check_step_response(Plausibility& p, const std::vector<StepResponseMeasurem
              fmt::format("first-order bandwidth of the {}-count step: positive, below Nyquist", a));
     p.within(n + "_overshoot_pct", r.overshoot_pct, 0.0, 100.0, "%",
              fmt::format("overshoot of the {}-count step (beyond 100 % the loop is near instability)", a));
-    const double fastest_s = 0.8 * a / full_speed;
+    // The rise time spans 80 % of the response's own travel, which may be up to one
+    // count short of the command at each end (a friction deadband of a count, ex05).
+    const double fastest_s = 0.8 * std::max(1.0, a - 2.0) / full_speed;
     if (!std::isfinite(r.rise_time_s)) {
       p.check(n + "_rise_time_s", false,
-              fmt::format("the {}-count step never rose from 10 % to 90 % of its travel within {:g} s (stuck by "
+              fmt::format("the {}-count step never rose towards its setpoint within {:g} s (stuck by "
                           "friction, or a wrong setpoint)",
                           a, protocol.record_s));
     } else {

@@ -20,7 +20,8 @@ struct StepMetrics {
   double final_value{};            ///< mean over the final window
   double peak{};                   ///< furthest excursion in the step's direction
   double overshoot_pct{};          ///< (peak - target) / step * 100, >= 0
-  double rise_time_s{};            ///< 10 % -> 90 % of the step (NaN if 90 % is never reached)
+  double rise_time_s{};            ///< 10 % -> 90 % of the response's travel, from its value at the
+                                   ///< step to its final value (NaN if it did not move towards the target)
   double time_constant_s{};        ///< step instant -> 63.2 % of the step (NaN if never)
   double bandwidth_Hz{};           ///< 1 / (2 pi time_constant): first-order estimate
   double settling_time_s{};        ///< step instant -> entering the band for good (NaN if never)

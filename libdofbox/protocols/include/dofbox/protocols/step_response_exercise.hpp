@@ -77,8 +77,9 @@ inline constexpr double kRiseTimePlantFactor = 2.0;
 
 /// The plausibility checks of exercise 6 (plausibility.hpp), per amplitude A: the
 /// bandwidth positive and below Nyquist; the overshoot in [0, 100] %; the rise time
-/// measured (a step that never reached 90 % is reported), below the recording and not
-/// faster than the full-PWM ramp allows: 0.8 A / (kRiseTimePlantFactor K 127) with
+/// measured (10 -> 90 % of the response's own travel; a step that never moved towards
+/// its setpoint is reported), below the recording and not faster than the full-PWM ramp
+/// allows: 0.8 max(1, A - 2) / (kRiseTimePlantFactor K 127) with
 /// ex05's K; the steady-state error within max(3 counts, 10 % of A). The smallest step's
 /// bandwidth within kSmallStepBandwidthFactor of ex05's first-order prediction.
 void check_step_response(Plausibility& plausibility, const std::vector<StepResponseMeasurement>& measured,
