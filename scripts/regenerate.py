@@ -46,8 +46,11 @@ PROG = "regenerate.sh"
 # Wall seconds of each exercise on the project's shared 2-core machine (full protocol;
 # --quick takes about half). Only the first estimate of the time left uses them: it is
 # rescaled by the run's own times as exercises finish.
-ESTIMATE_S = {"01": 2.5, "02": 0.5, "03": 3.0, "04": 0.6, "05": 0.4, "06": 0.7, "07": 1.5, "08": 4.5,
-              "09": 1.5, "10": 6.0, "11": 14.0}
+# They also order the launches (the longest chain first), so the robot runs, which
+# take longest since the Coulomb contacts and the straight gait, start at once.
+# Measured: scripts/bench_lab.sh, 2026-12-16 (ex08 after the inverse-dynamics fix).
+ESTIMATE_S = {"01": 1.8, "02": 0.2, "03": 1.8, "04": 0.5, "05": 0.2, "06": 0.2, "07": 5.0, "08": 2.0,
+              "09": 1.7, "10": 14.0, "11": 15.0}
 # The results chain of the handout: exercise -> the exercises whose results it reads
 # (or may read) from the same kit folder.
 DEPENDS = {"04": ["01"], "05": ["01", "04"], "06": ["05"]}
