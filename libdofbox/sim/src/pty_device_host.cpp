@@ -87,6 +87,11 @@ void PtyDeviceHost::serve() {
   std::vector<std::uint8_t> out;  // bytes due and not yet written (master full)
   bool client_present = false;
   std::uint8_t buffer[4096];
+  // Timer lateness learnt (see the wait below); the margin left for polling; the most
+  // that is ever learnt (under heavy load the mean would otherwise become a long spin).
+  long long lateness_ns = 0;
+  constexpr long long kSpinMarginNs = 20'000;
+  constexpr long long kMaxLatenessNs = 200'000;
 
   auto close_line = [&] {
     pty_.close_master();
@@ -126,18 +131,33 @@ void PtyDeviceHost::serve() {
 
     // Nanosecond timeout (ppoll): a paced reply is sent when it is due, not up to a
     // millisecond later, which would cost a paced 6-module cycle ~10 % of its rate.
+    //
+    // Even so, timers on this kind of machine (a virtual machine) fire late: 118 us on
+    // average for a 1.2 ms sleep at a load of 4, a tenth of a single transaction. So the
+    // thread learns its own lateness (a running mean of how late its timed wake-ups
+    // came) and asks to be woken that much early, then polls without a timeout for the
+    // remaining few microseconds: replies leave on time, at the cost of a short spin
+    // per paced reply (none when unpaced: those replies are due at once).
     long long timeout_ns = 50'000'000;
+    bool timed = false;
     if (!pending.empty()) {
-      const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
-          pending.front().due - WallTime::now());
-      timeout_ns = std::clamp<long long>(wait.count(), 0, timeout_ns);
+      const long long wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+          pending.front().due - WallTime::now()).count();
+      const long long early = lateness_ns + kSpinMarginNs;
+      timed = wait > early;
+      timeout_ns = std::clamp<long long>(timed ? wait - early : 0, 0, timeout_ns);
     }
     if (!out.empty()) timeout_ns = std::min<long long>(timeout_ns, 1'000'000);
     const timespec timeout{static_cast<time_t>(timeout_ns / 1'000'000'000),
                            static_cast<long>(timeout_ns % 1'000'000'000)};
     pollfd fds[2] = {{master, POLLIN, 0}, {wake_read_fd_, POLLIN, 0}};
+    const auto asked = WallTime::now() + std::chrono::nanoseconds(timeout_ns);
     const int rc = ::ppoll(fds, 2, &timeout, nullptr);
     if (rc < 0 && errno != EINTR) break;
+    if (rc == 0 && timed) {
+      const long long late = std::chrono::duration_cast<std::chrono::nanoseconds>(WallTime::now() - asked).count();
+      lateness_ns += (std::clamp<long long>(late, 0, kMaxLatenessNs) - lateness_ns) / 8;
+    }
     if (fds[1].revents & POLLIN) {
       char drain[64];
       while (::read(wake_read_fd_, drain, sizeof drain) > 0) {
