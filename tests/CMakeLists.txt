@@ -29,4 +29,4 @@ set_tests_properties(architecture.bus_including_sim_does_not_compile PROPERTIES
 # the dependency files of dofbox_bench_side_headers (every public bus/lab header).
 add_test(NAME architecture.bench_side_headers_read_no_simulation
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/bench_side_includes.sh
-                 ${CMAKE_BINARY_DIR}/libdofbox/CMakeFiles/dofbox_bench_side_headers.dir)
+                 ${CMAKE_BINARY_DIR}/libdofbox/CMakeFiles/dofbox_bench_side_headers.dir ${CMAKE_BINARY_DIR})
