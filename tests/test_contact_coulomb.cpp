@@ -54,16 +54,47 @@ PushResult push_payload(double fraction, const MjcfOptions& base = {}) {
 
 TEST(ContactCoulomb, BoxSticksAt95PercentOfMuMgAndSlidesAt105) {
   const PushResult stick = push_payload(0.95);
-  // NOT YET the issue's < 1 mm: measured 4.06 mm at 95 % with these settings (0.001 /
-  // 0.003 mm at 20 / 50 %; the old settings 1.4 / 3.5 / 186 mm), and 3.8-4.1 mm for
-  // impratio 10-100 and noslip 10-50 alike (DISABLED_ExploreSettings), so it is not the
-  // friction cone's softness; cause not found yet (issue 10). The bound here is what holds.
-  EXPECT_LT(std::abs(stick.displacement_m), 5e-3) << "creep at 0.95 mu m g: " << stick.displacement_m * 1e3 << " mm";
+  // Measured 0.007 mm in 10 s (0.001 / 0.001 mm at 20 / 50 %; slides ~20 m at 105 %). The
+  // 4.06 mm of session 3 was the payload's 8-vertex mesh on the floor: MuJoCo 2.2.2 gives
+  // a mesh on a plane 3 contacts, and the push's tilting moment loads them so unevenly
+  // that one reaches its own friction cone; a steady creep of 0.41 mm/s, not a settling
+  // (impratio 10-100, noslip 10-100 and noslip_tolerance 1e-10 alike; pushed at the floor,
+  // without the moment, 0.57 mm). The floor now touches a primitive box (4 corners).
+  EXPECT_LT(std::abs(stick.displacement_m), 1e-3) << "creep at 0.95 mu m g: " << stick.displacement_m * 1e3 << " mm";
   // The floor carries the box's weight (peaks of the tilt the push makes: +5 %).
   EXPECT_NEAR(stick.max_normal_N, 2.42 * kG, 0.10 * 2.42 * kG);
   const PushResult slide = push_payload(1.05);
   // Sliding at 1.05 mu m g accelerates at 0.05 mu g = 0.29 m/s^2: ~15 m in 10 s; ask for 1 m.
   EXPECT_GT(slide.displacement_m, 1.0) << "at 1.05 mu m g the box must slide";
+}
+
+TEST(ContactCoulomb, PayloadTouchesTheFloorWithABoxAndTheRobotWithAMesh) {
+  // Why the payload has two geoms (robot_mjcf.hpp): the floor's contacts with it are the
+  // box's four corners, and the mesh (no phantom box-box contacts) meets only the robot.
+  const ModuleParameters module = nominal_module_parameters();
+  const RobotDescription robot = load_robot_description(robot_file("inchworm"));
+  MjcfOptions options;
+  PayloadOptions p;
+  p.mass_kg = 1.0;
+  p.centre_xy_m = {1.5, 1.0};
+  options.payload = p;
+  RobotWorld world(robot, module, options);
+  world.step_for(0.5);
+  const mjModel& m = world.model();
+  const mjData& d = world.data();
+  const int box = mj_name2id(&m, mjOBJ_GEOM, "payload_floor");
+  const int mesh = mj_name2id(&m, mjOBJ_GEOM, "payload");
+  ASSERT_GE(box, 0);
+  ASSERT_GE(mesh, 0);
+  EXPECT_EQ(m.geom_type[box], mjGEOM_BOX);
+  EXPECT_EQ(m.geom_type[mesh], mjGEOM_MESH);
+  int box_floor = 0;
+  for (int c = 0; c < d.ncon; ++c) {
+    const int g1 = d.contact[c].geom1, g2 = d.contact[c].geom2;
+    EXPECT_TRUE(g1 != mesh && g2 != mesh) << "the mesh must not touch the floor";
+    if (g1 == box || g2 == box) ++box_floor;
+  }
+  EXPECT_EQ(box_floor, 4) << "a box on a plane: its four bottom corners";
 }
 
 TEST(ContactCoulomb, TheOldSoftContactsCrept) {
@@ -80,6 +111,9 @@ TEST(ContactCoulomb, TheOldSoftContactsCrept) {
 // Not a check: the table behind the chosen settings (run with
 // --gtest_also_run_disabled_tests --gtest_filter='*Explore*').
 TEST(ContactCoulomb, DISABLED_ExploreSettings) {
+  // Session 3's table (with the payload's mesh on the floor), mm in 10 s at 20/50/95/105 %:
+  // pyramidal impratio 1 noslip 0: 1.36 3.48 186 slides; elliptic 10/10: 0.001 0.003 4.06
+  // slides; 3.8-4.1 mm at 95 % for impratio 10-100 and noslip 10-50.
   struct Case { bool elliptic; double impratio; int noslip; };
   for (const Case c : {Case{false, 1, 0}, Case{true, 10, 10}, Case{true, 10, 50}, Case{true, 30, 10},
                        Case{true, 30, 50}, Case{true, 100, 10}, Case{true, 100, 50}, Case{false, 1, 50}}) {

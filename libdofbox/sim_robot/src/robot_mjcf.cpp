@@ -231,10 +231,23 @@ std::string robot_mjcf(const RobotDescription& robot, const ModuleParameters& mo
     out += "      <freejoint name=\"payload\"/>\n";
     out += fmt::format("      <inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{}\"/>\n",
                        num(p.mass_kg), vec(i));
+    // Two geoms of the same box. Against the robot an 8-vertex convex mesh (facts.md:
+    // box-box contact gave phantom deep contacts): contype 0 / conaffinity 1, the robot
+    // only. On the floor a primitive box (contype 0 / conaffinity 2, the floor only):
+    // MuJoCo 2.2.2 gives a mesh on a plane only 3 contacts, and under a push the tilting
+    // moment F h moves the weight onto them so unevenly that one reaches its own cone
+    // and the box creeps (4.1 mm in 10 s at 0.95 mu m g, impratio and noslip do not
+    // help); box-plane gives the 4 corners and the box sticks (0.007 mm in 10 s at
+    // 0.95 mu m g, tests/test_contact_coulomb.cpp). Group 3: not drawn twice.
+    const int condim = p.friction > 0 ? 3 : 1;
     out += fmt::format(
-        "      <geom name=\"payload\" type=\"mesh\" mesh=\"payload_mesh\" contype=\"2\" "
-        "conaffinity=\"3\" condim=\"{}\" priority=\"1\" friction=\"{} 0.005 0.0001\" solref=\"{}\"/>\n",
-        p.friction > 0 ? 3 : 1, num(p.friction), solref);
+        "      <geom name=\"payload\" type=\"mesh\" mesh=\"payload_mesh\" contype=\"0\" "
+        "conaffinity=\"1\" condim=\"{}\" priority=\"1\" friction=\"{} 0.005 0.0001\" solref=\"{}\"/>\n",
+        condim, num(p.friction), solref);
+    out += fmt::format(
+        "      <geom name=\"payload_floor\" type=\"box\" size=\"{}\" group=\"3\" contype=\"0\" "
+        "conaffinity=\"2\" condim=\"{}\" priority=\"1\" friction=\"{} 0.005 0.0001\" solref=\"{}\"/>\n",
+        vec(s / 2), condim, num(p.friction), solref);
     out += "    </body>\n";
   }
   out += "  </worldbody>\n";

@@ -14,7 +14,7 @@
 //     welded body, when connector_masses is set.
 //   * the kinematic root: the root module's main part, with a free joint `root`.
 //   * robot geoms collide with the floor and the payload, never with each other
-//     (contype 1 / conaffinity 2; floor and payload contype 2 / conaffinity 3).
+//     (contype 1 / conaffinity 2; floor contype 2 / conaffinity 3; payload below).
 //   * stiff contacts, solref = "contact_time_constant_s 1" (default 0.004 s, facts.md);
 //     Coulomb friction: elliptic cone, impratio 10, 10 noslip iterations (MjcfOptions).
 //   * timestep = 1 / (tick_rate_Hz * steps_per_tick): 1/1056 s by default, so the 264 Hz
@@ -22,9 +22,12 @@
 //   * motors: one `motor` actuator per joint, named like the joint, gear 1, no control
 //     limit: ctrl is the joint torque [N m]; the drive (see robot_world.hpp) owns the
 //     torque limit. Actuator i drives module i of the description.
-//   * payload (optional): body `payload` with a free joint and an 8-vertex convex mesh
-//     box (facts.md: box-box contact gave phantom deep contacts), explicit mass and
-//     uniform-box inertia; its geom has priority 1 so its friction rules its contacts.
+//   * payload (optional): body `payload` with a free joint, explicit mass and uniform-box
+//     inertia, and two geoms of the same box, both priority 1 so the payload's friction
+//     rules its contacts: `payload`, an 8-vertex convex mesh that touches only the robot
+//     (facts.md: box-box contact gave phantom deep contacts), and `payload_floor`, a
+//     primitive box that touches only the floor (a mesh on a plane gets 3 contacts and
+//     creeps under a push below mu m g; the box gets 4 and sticks: robot_mjcf.cpp).
 #include <optional>
 #include <string>
 
