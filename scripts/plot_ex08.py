@@ -60,7 +60,10 @@ def main():
                 axt.plot([result("max_shaft_torque_time")], [0.0], "rv", ms=6)
                 axt.text(result("max_shaft_torque_time"), 0.1 * rating,
                          f" peak {result('max_shaft_torque'):.2f} N m", color="r", fontsize=7)
-            axt.set_ylim(-1.3 * rating, 1.3 * rating)
+            # Wide enough for the largest peak of any joint, so a peak beyond the rating is
+            # drawn, not clipped at the frame (the shipped gaits reach ~1.8 N m, issue 10).
+            lim = max(1.3 * rating, 1.1 * result("max_shaft_torque"), 1.1 * result("max_planned_torque"))
+            axt.set_ylim(-lim, lim)
             axt.set_ylabel(f"{m} [N m]", fontsize=8)
             axt.set_xlabel("time [s]")
             axt.grid(True, alpha=0.3)
