@@ -75,18 +75,20 @@ dofbox_component(sim
 # Pictures and videos (robot_renderer.hpp): MuJoCo's renderer on a headless EGL context.
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(PNG REQUIRED)
+# The live view (robot_view_window.hpp): a GLFW window, on a thread of its own.
+find_package(glfw3 REQUIRED)
 dofbox_component(sim_robot
   SOURCES gait_playback.cpp robot_bench.cpp robot_dynamics.cpp robot_geometry.cpp robot_mjcf.cpp
-          robot_module_drive.cpp robot_world.cpp robot_look.cpp robot_renderer.cpp robot_video.cpp
+          robot_module_drive.cpp robot_world.cpp robot_look.cpp robot_renderer.cpp robot_video.cpp robot_view_window.cpp
   PUBLIC dofbox::sim dofbox::robot
-  PRIVATE dofbox::mujoco OpenGL::EGL PNG::PNG)
+  PRIVATE dofbox::mujoco OpenGL::EGL PNG::PNG glfw)
 
 # The bench side of a program: opening the bench, operators, the exercise lifecycle.
 # Its public headers name no simulation header (checked by dofbox_bench_side_headers
 # below); the simulated bench it can open is linked privately.
 dofbox_component(lab
   SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_streaming.cpp position_moves.cpp
-          protocol_context.cpp simulated_operator.cpp exercise_video.cpp upstream_input.cpp
+          protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp upstream_input.cpp
   PUBLIC dofbox::bus dofbox::results dofbox::robot CLI11::CLI11
   PRIVATE dofbox::sim_robot)
 

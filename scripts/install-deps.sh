@@ -18,6 +18,8 @@ packages=(
   # pictures and videos of the simulated robot (issue 11): MuJoCo's renderer on Mesa's
   # headless EGL (llvmpipe), PNG files, H.264 by ffmpeg (ffprobe checks it in the tests)
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev ffmpeg
+  # the live view (dofbox-view, --view): a GLFW window; its CI test runs it under Xvfb
+  libglfw3-dev xvfb xauth
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (libFuzzer + sanitizers come with clang's runtime)

@@ -17,7 +17,10 @@
 #include "dofbox/lab/cli_checks.hpp"
 #include "dofbox/lab/simulated_operator.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
+#include "dofbox/module/module_parameters.hpp"
+#include "dofbox/sim_robot/robot_world.hpp"
 #include "exercise_video.hpp"
+#include "exercise_view.hpp"
 
 namespace dofbox {
 
@@ -44,7 +47,12 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
     options_.gait = gait_file("inchworm_wave");
     app_.add_option("--robot", options_.robot, "robot design file (data/robots/*.toml)");
     app_.add_option("--gait", options_.gait, "gait file (data/gaits/*.toml)");
-    app_.add_flag("--no-video", options_.no_video, "simulated robot: no video.mp4 / figures/frames.png");
+    app_.add_flag("--no-video", options_.no_video, "no video.mp4 / figures/frames.png of the run");
+    app_.add_flag("--view", options_.view,
+                  "live 3D view of the robot in a window (simulated, or at a bench posed from the encoders)");
+    app_.add_option("--view-screenshot", options_.view_screenshot,
+                    "write the live view's last frame to this PNG when the run ends (implies --view)")
+        ->check(non_empty("a file"));
   }
   app_.add_option("--out", options_.out, "results folder (default: results/)")->check(non_empty("a folder"));
   app_.add_option("--seed", options_.seed, "seed of the simulated bench (one per kit; module i drawn with seed + i)")
@@ -102,7 +110,14 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
     }
     module_ = modules_.front();
     fmt::print(out_, "robot {}: {} modules at {}\n", robot().name, modules_.size(), format_i2c_addresses(modules_));
-    video_ = open_exercise_video(name_, simulated(), options_.no_video, simulated_robot(), out_);
+    ensure_view();
+    video_ = open_exercise_video(name_, options_.no_video, out_);
+    if (RobotBench* rb = simulated_robot()) {
+      video_->attach(*rb, view_.get());
+    } else {
+      // A real bench: the poses come from the bus cycles (pose_sink()).
+      bench_poses_ = std::make_unique<BenchPoses>(robot(), view_.get(), video_->recording());
+    }
     return;
   }
   modules_ = found;
@@ -145,29 +160,64 @@ SimulatedBench* Exercise::simulated_bench() { return bench_ ? bench_->simulated_
 RobotBench* Exercise::simulated_robot() { return bench_ ? bench_->robot_bench() : nullptr; }
 
 void Exercise::annotate(const std::string& text, const std::string& key) {
+  if (bench_poses_) {
+    bench_poses_->annotate(key, text);  // the view now, the video when it is made
+    return;
+  }
   if (video_) video_->annotate(key, text);
+  if (view_) view_->annotate(key, text);
 }
+
+ExerciseView* Exercise::ensure_view() {
+  if (!view_ && (options_.view || !options_.view_screenshot.empty())) {
+    view_ = std::make_unique<ExerciseView>(name_, options_.view_screenshot, out_);
+  }
+  return view_.get();
+}
+
+PoseSink* Exercise::pose_sink() { return bench_poses_.get(); }
 
 std::function<void(std::string_view)> Exercise::annotator() {
   return [this](std::string_view command) { annotate(std::string(command)); };
 }
 
 void Exercise::film(RobotWorld& world) {
+  ensure_view();
   if (!video_) {
-    video_ = open_exercise_video(name_, simulated(), options_.no_video, nullptr, out_);
+    video_ = open_exercise_video(name_, options_.no_video, out_);
     if (writer_) writer_->summary().parameters.insert_or_assign("video", video_->status());
   }
-  video_->film(world);
+  video_->film(world, view_.get());
 }
 
 void Exercise::photograph(const std::string& mjcf) {
   const std::string status = write_robot_photos(mjcf, folder().figures_directory(), out_);
   results().summary().parameters.insert_or_assign("photos", status);
+  if (ExerciseView* view = ensure_view(); view != nullptr && view->is_open()) {
+    RobotWorld design(robot(), nominal_module_parameters());
+    view->annotate("pose", "the design, zero pose");
+    view->offer(design, 0.0);
+    if (!options_.yes) {
+      fmt::print(out_, "view: close the window (Q) to end\n");
+      out_.flush();
+      view->wait_until_closed();
+    }
+  }
 }
 
 std::string Exercise::video_status() const { return video_ ? video_->status() : std::string(); }
 
 void Exercise::finish_video() noexcept {
+  if (view_) view_->close(out_);
+  if (video_ && bench_poses_ && video_->recording()) {
+    try {
+      fmt::print(out_, "video: rendering {} bus cycles of encoder readings\n", bench_poses_->cycles());
+      out_.flush();
+      bench_poses_->replay(*video_);
+    } catch (const std::exception& e) {
+      std::cerr << "video: " << e.what() << "\n";
+    }
+  }
   if (video_) video_->finish(folder_ ? &folder_->directory() : nullptr, out_);
 }
 

@@ -11,6 +11,7 @@
 #include "dofbox/sim_robot/robot_bench.hpp"
 #include "dofbox/sim_robot/robot_video.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
+#include "exercise_view.hpp"
 
 namespace dofbox {
 
@@ -44,15 +45,9 @@ std::string write_robot_photos(const std::string& mjcf, const std::filesystem::p
   }
 }
 
-std::unique_ptr<ExerciseVideo> open_exercise_video(const std::string& name, bool simulated, bool no_video,
-                                                   RobotBench* bench, std::ostream& out) {
-  if (!simulated) {
-    return std::make_unique<ExerciseVideo>("a real bench (a video from the encoder readings is not implemented)");
-  }
+std::unique_ptr<ExerciseVideo> open_exercise_video(const std::string& name, bool no_video, std::ostream& out) {
   if (no_video) return std::make_unique<ExerciseVideo>("--no-video");
-  auto video = std::make_unique<ExerciseVideo>(name, out);
-  if (bench != nullptr) video->attach(*bench);
-  return video;
+  return std::make_unique<ExerciseVideo>(name, out);
 }
 
 ExerciseVideo::ExerciseVideo(std::string reason) : status_("skipped: " + std::move(reason)) {}
@@ -61,19 +56,29 @@ ExerciseVideo::~ExerciseVideo() {
   if (!finished_) finish(nullptr, std::cout);
 }
 
-void ExerciseVideo::attach(RobotBench& bench) {
-  if (!video_) return;
-  bench_ = &bench;
+void ExerciseVideo::attach(RobotBench& bench, ExerciseView* view) {
   RobotVideo* v = video_.get();
-  bench.set_step_observer([v](const RobotWorld& w, double t) { v->offer(w, t); });
+  if (v == nullptr && view == nullptr) return;
+  bench_ = &bench;
+  bench.set_step_observer([v, view](const RobotWorld& w, double t) {
+    if (v != nullptr) v->offer(w, t);
+    if (view != nullptr) view->offer(w, t);
+  });
 }
 
-void ExerciseVideo::film(RobotWorld& world) {
-  if (!video_) return;
+void ExerciseVideo::film(RobotWorld& world, ExerciseView* view) {
   RobotVideo* v = video_.get();
-  const double last = v->last_frame_time_s();
-  const double offset = (last < 0 ? 0.0 : last + 1.0 / v->options().fps) - world.time_s();
-  world.set_step_observer([v, offset](const RobotWorld& w) { v->offer(w, w.time_s() + offset); });
+  if (v == nullptr && view == nullptr) return;
+  const double last = v != nullptr ? v->last_frame_time_s() : -1.0;
+  const double offset = (last < 0 || v == nullptr ? 0.0 : last + 1.0 / v->options().fps) - world.time_s();
+  world.set_step_observer([v, view, offset](const RobotWorld& w) {
+    if (v != nullptr) v->offer(w, w.time_s() + offset);
+    if (view != nullptr) view->offer(w, w.time_s() + offset);
+  });
+}
+
+void ExerciseVideo::offer(const RobotWorld& world, double time_s) {
+  if (video_) video_->offer(world, time_s);
 }
 
 void ExerciseVideo::annotate(const std::string& key, const std::string& text) {

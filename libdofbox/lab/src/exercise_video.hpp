@@ -6,7 +6,8 @@
 //
 // status(): what summary.json records as the parameter "video": "video.mp4" when a
 // video is being recorded, else "skipped: <why>" (--no-video, no EGL, no ffmpeg, a
-// real bench).
+// real bench with --no-video). At a real bench the video is made after the run from
+// the encoder readings the exercise kept (BenchPoses in exercise_view.hpp, fed to offer()).
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -17,6 +18,7 @@ namespace dofbox {
 class RobotBench;
 class RobotWorld;
 class RobotVideo;
+class ExerciseView;
 
 class ExerciseVideo {
  public:
@@ -30,10 +32,14 @@ class ExerciseVideo {
   bool recording() const { return video_ != nullptr; }
   const std::string& status() const { return status_; }
 
-  /// Frames from every physics step of the bench's world.
-  void attach(RobotBench& bench);
-  /// Frames from every step of `world` (its own time continued after the last frame).
-  void film(RobotWorld& world);
+  /// Frames from every physics step of the bench's world; the live view (may be null)
+  /// is shown every step too.
+  void attach(RobotBench& bench, ExerciseView* view = nullptr);
+  /// Frames from every step of `world` (its own time continued after the last frame),
+  /// and the live view (may be null).
+  void film(RobotWorld& world, ExerciseView* view = nullptr);
+  /// One pose of a world at `time_s` (a robot posed from encoder readings).
+  void offer(const RobotWorld& world, double time_s);
   void annotate(const std::string& key, const std::string& text);
 
   /// Stops recording; with a result folder, moves the video to <folder>/video.mp4 and
@@ -55,9 +61,8 @@ class ExerciseVideo {
 std::string write_robot_photos(const std::string& mjcf, const std::filesystem::path& figures_directory,
                                std::ostream& out);
 
-/// The video of a robot exercise: recording from `bench` when simulated and not
-/// `no_video` (bench may be null: frames come from film()), else skipped with the reason.
-std::unique_ptr<ExerciseVideo> open_exercise_video(const std::string& name, bool simulated, bool no_video,
-                                                   RobotBench* bench, std::ostream& out);
+/// The video of a robot exercise: recording unless `no_video` (frames come from
+/// attach(), film() or, at a real bench, offer()), else skipped with the reason.
+std::unique_ptr<ExerciseVideo> open_exercise_video(const std::string& name, bool no_video, std::ostream& out);
 
 }  // namespace dofbox

@@ -115,6 +115,7 @@ GaitSegmentReport GaitStreamer::run_segment(const GaitSegment& segment, std::siz
     for (std::size_t j = 0; j < joints_.size() && j < raw.size(); ++j) positions_[j] = position_reg_->to_si(raw[j]);
     ++cycles_;
     ++report.cycles;
+    if (pose_sink_ != nullptr) pose_sink_->offer_pose({clock_.now_s(), positions_, setpoints_});
     if (on_cycle) {
       GaitCycle cycle;
       cycle.index = cycles_ - 1;

@@ -28,6 +28,7 @@ GaitControlRun run_gait_control(Exercise& ex, std::string plan_text, std::istrea
   const std::vector<GaitSegment> plan = parse_gait_plan(plan_text, gait.period_s);
   GaitStreamer streamer(ex.bus(), ex.clock(), ex.modules(), gait);
   streamer.set_command_observer(ex.annotator());  // the video overlay (issue 11)
+  streamer.set_pose_sink(ex.pose_sink());       // a real bench: the live view and video from encoder readings
   streamer.program_joints();
   ResultWriter& results = ex.open_results({{"time", "s"},
                                            {"command", ""},

@@ -174,6 +174,7 @@ MaxMassResult run_max_mass_sweep(Exercise& ex, const MaxMassProtocol& protocol) 
   fmt::print(out, "binding: {} ({:.0f} g)\n", bounds.binding, bounds.binding_mass_kg * 1e3);
   GaitStreamer streamer(ex.bus(), ex.clock(), ex.modules(), gait);
   streamer.set_command_observer(ex.annotator());  // the video overlay (issue 11)
+  streamer.set_pose_sink(ex.pose_sink());       // a real bench: the live view and video from encoder readings
   const GaitSegment walk{GaitCommand::forwards, (protocol.periods + 1) * T};
   RobotBench* simulated = ex.simulated_robot();
   const double head_x = simulated ? head_x_m(robot, module, base_mjcf) : NAN;

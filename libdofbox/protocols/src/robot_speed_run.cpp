@@ -63,6 +63,7 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
   Clock& clock = ex.clock();
   GaitStreamer streamer(ex.bus(), clock, ex.modules(), gait);
   streamer.set_command_observer(ex.annotator());  // the video overlay (issue 11)
+  streamer.set_pose_sink(ex.pose_sink());       // a real bench: the live view and video from encoder readings
   ResultWriter& results = ex.open_results(
       {{"run", ""}, {"time", "s"}, {"periods", ""}, {"true_x", "m"}, {"odometry_x", "m"}, {"true_y", "m"},
        {"heading_change", "rad"}},

@@ -9,7 +9,8 @@
 //   every program      --out --seed --yes --quick --version --help
 //   at a bench         --port --dialect --force  (module and robot exercises)
 //   one module         --address                 (module exercises)
-//   a robot            --robot --gait            (robot exercises, bench or not)
+//   a robot            --robot --gait --no-video --view [--view-screenshot]
+//                                                (robot exercises, bench or not)
 // Exit codes: 0 done, 1 runtime failure (message on stderr), 2 bad command line,
 // 130 Ctrl-C.
 #include <cstdint>
@@ -25,6 +26,7 @@
 
 #include "dofbox/lab/bench_connection.hpp"
 #include "dofbox/lab/bench_operator.hpp"
+#include "dofbox/lab/pose_sink.hpp"
 #include "dofbox/results/result_folder.hpp"
 #include "dofbox/results/result_writer.hpp"
 #include "dofbox/robot/robot_description.hpp"
@@ -36,6 +38,8 @@ class RobotBench;
 class SimulatedBench;
 class RobotWorld;
 class ExerciseVideo;
+class ExerciseView;
+class BenchPoses;
 
 /// What an exercise runs on.
 enum class ExerciseBench {
@@ -56,7 +60,9 @@ struct ExerciseOptions {
   bool quick{false};                // fewer points, shorter runs (CI)
   std::filesystem::path robot;      // robot exercises: data/robots/*.toml
   std::filesystem::path gait;       // robot exercises: data/gaits/*.toml
-  bool no_video{false};             // robot exercises: no video.mp4 of the simulated robot
+  bool no_video{false};             // robot exercises: no video.mp4 / figures/frames.png
+  bool view{false};                 // robot exercises: the live view window (issue 11)
+  std::filesystem::path view_screenshot;  // the live view's last frame as PNG (implies view)
 };
 
 /// The command line of an exercise; add the exercise's own options to app().
@@ -128,17 +134,26 @@ class Exercise {
   /// no graphics, a real bench). annotator(): the same, for GaitStreamer's commands.
   void annotate(const std::string& text, const std::string& key = "command");
   std::function<void(std::string_view)> annotator();
-  /// Films a world the exercise steps itself (ex08), continuing the run's video.
+  /// Films a world the exercise steps itself (ex08), continuing the run's video (and
+  /// showing it in the live view with --view).
   void film(RobotWorld& world);
+  /// At a real bench: where the bus cycles' joint angles go (GaitStreamer::set_pose_sink):
+  /// the live view (--view, the commanded pose as a ghost) and the video made from the
+  /// encoder readings after the run. nullptr in simulation (the simulated robot's
+  /// physics steps feed both) and for exercises without a robot.
+  PoseSink* pose_sink();
   /// summary.json's parameter "video": "video.mp4" or "skipped: <why>"; empty if none.
   std::string video_status() const;
-  /// Ends the video: video.mp4 and figures/frames.png into the result folder. Called
-  /// by run_exercise however the run ends (Ctrl-C included); idempotent.
+  /// Ends the video: video.mp4 and figures/frames.png into the result folder (at a real
+  /// bench rendered now from the kept encoder readings), and closes the live view
+  /// (writing --view-screenshot). Called by run_exercise however the run ends (Ctrl-C
+  /// included); idempotent.
   void finish_video() noexcept;
   /// Robot designs (ex07): figures/photo_iso.png, photo_side.png, photo_top.png
   /// (1280 x 720) of the model `mjcf` as generated (zero pose), rendered headless; the
   /// parameter "photos" in summary.json says "figures/photo_*.png" or "skipped: <why>".
-  /// Call after open_results().
+  /// With --view the design in its zero pose stays in the window until the person
+  /// closes it (without --yes). Call after open_results().
   void photograph(const std::string& mjcf);
 
   /// Prints "Step n: text" (the handout's protocol, numbered).
@@ -181,7 +196,10 @@ class Exercise {
   int step_{0};
   std::unique_ptr<ResultFolder> folder_;
   std::unique_ptr<ResultWriter> writer_;
-  std::unique_ptr<ExerciseVideo> video_;  // after bench_: ends first
+  std::unique_ptr<ExerciseView> view_;    // after bench_, before video_ and bench_poses_
+  std::unique_ptr<BenchPoses> bench_poses_;
+  std::unique_ptr<ExerciseVideo> video_;  // after bench_ and view_: ends first
+  ExerciseView* ensure_view();            // opens the view with --view; else nullptr
   std::vector<ProvenanceInput> inputs_;
   bool tty_{false};
 };

@@ -23,6 +23,7 @@
 #include "dofbox/base/clock.hpp"
 #include "dofbox/bus/module_bus.hpp"
 #include "dofbox/bus/module_commands.hpp"
+#include "dofbox/lab/pose_sink.hpp"
 #include "dofbox/robot/robot_gait.hpp"
 
 namespace dofbox {
@@ -107,6 +108,9 @@ class GaitStreamer {
   /// Told each segment's command ("forward", "stop", "backward") as it starts; e.g.
   /// Exercise::annotator(), the video's overlay (issue 11).
   void set_command_observer(std::function<void(std::string_view)> observer) { command_observer_ = std::move(observer); }
+  /// Given every cycle's positions read and setpoints in force (may be null: none);
+  /// e.g. Exercise::pose_sink(), the live view and video of a real bench (issue 11).
+  void set_pose_sink(PoseSink* sink) { pose_sink_ = sink; }
 
  private:
   GaitSegmentReport run_segment(const GaitSegment& segment, std::size_t index, const GaitCycleCallback& on_cycle,
@@ -118,6 +122,7 @@ class GaitStreamer {
   const Gait& gait_;
   GaitStreamingOptions options_;
   std::function<void(std::string_view)> command_observer_;
+  PoseSink* pose_sink_{nullptr};
   double blend_in_s_{};
   const RegisterInfo* setpoint_reg_{};
   const RegisterInfo* position_reg_{};
