@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Issue 11, item 3's last sentence: at a real bench (--port) the video is rendered from
+# the encoder readings the exercise read anyway (the robot description posed by them,
+# its base held where it started). Run here against dofbox-sim --robot through its
+# pseudo-terminal: ex09 --port writes video.mp4 (H.264, 960x540, 30 frames/s, lasting
+# the run's bench time) and figures/frames.png (not blank); summary.json says
+# "video.mp4"; --no-video still skips it.
+set -euo pipefail
+source "$(dirname "$0")/sim_helpers.bash" "$1" "$2"
+PY=$("$SRC/scripts/python_with_matplotlib.sh")
+start_sim --robot "$SRC/data/robots/inchworm.toml"
+"$BIN/ex09_gait_control" --port "$tmp/bench" --run forward:1,stop:0.5 --yes --out "$tmp/out" > "$tmp/run.log" 2>&1 \
+  || { cat "$tmp/run.log"; fail "ex09 --port through dofbox-sim"; }
+grep "^video:" "$tmp/run.log"
+RUN=$tmp/out/ex09_gait_control/latest
+grep -q "^video: rendering [1-9][0-9]* bus cycles of encoder readings" "$tmp/run.log" || fail "no bus cycles kept for the video"
+frames=$(sed -n 's/^video: .*video.mp4 (\([0-9]*\) frames.*/\1/p' "$tmp/run.log")
+[ -n "$frames" ] || fail "no video line"
+probe=$(ffprobe -v error -select_streams v:0 -count_frames \
+  -show_entries stream=codec_name,width,height,r_frame_rate,nb_read_frames -show_entries format=duration \
+  -of default=nw=1 "$RUN/video.mp4")
+"$PY" - "$RUN" "$frames" "$probe" <<'PY'
+import csv, json, sys
+import matplotlib.image as mpimg
+run, frames, probe = sys.argv[1], int(sys.argv[2]), dict(l.split("=", 1) for l in sys.argv[3].split())
+assert probe["codec_name"] == "h264" and probe["r_frame_rate"] == "30/1", probe
+assert (int(probe["width"]), int(probe["height"])) == (960, 540), probe
+assert int(probe["nb_read_frames"]) == frames, (probe, frames)
+rows = list(csv.DictReader(open(run + "/data.csv")))
+tkey = next(k for k in rows[0] if k.startswith("time"))
+span = float(rows[-1][tkey]) - float(rows[0][tkey])
+print(f"video {frames} frames = {frames / 30:.2f} s; run's logged bench time {span:.2f} s")
+assert frames / 30 >= span - 0.2 and frames / 30 < span + 3.0, (frames / 30, span)
+assert json.load(open(run + "/summary.json"))["parameters"]["video"] == "video.mp4"
+img = mpimg.imread(run + "/figures/frames.png")[:, :, :3]
+assert img.shape[1] > 1000 and img.std() > 0.05, (img.shape, img.std())
+PY
+"$BIN/ex09_gait_control" --port "$tmp/bench" --run forward:1 --yes --no-video --out "$tmp/out" > "$tmp/nov.log" 2>&1 \
+  || { cat "$tmp/nov.log"; fail "ex09 --port --no-video"; }
+[ ! -e "$tmp/out/ex09_gait_control/latest/video.mp4" ] || fail "--no-video at a bench wrote video.mp4"
+stop_sim
+echo "video at a bench from encoder readings: ok"
