@@ -4,7 +4,9 @@
 // holds them, the callback can end a run, pacing is kept.
 #include "dofbox/lab/gait_streaming.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -140,4 +142,41 @@ TEST(GaitStreamer, TheCallbackEndsARunAndPacingHoldsTheCycleRate) {
   const auto paced = streamer.run({GaitCommand::forwards, 1.0});
   EXPECT_LE(paced.cycle_rate_Hz, 50.0 + 1.0);
   EXPECT_GE(paced.cycle_rate_Hz, 45.0);
+}
+
+// The bench side's pose sink (issue 11): every cycle hands the positions it read and
+// the setpoints in force, at the bench's time, exactly what the cycle callback sees.
+TEST(GaitStreamer, EveryCycleReachesThePoseSink) {
+  struct Kept final : PoseSink {
+    std::vector<double> times_s;
+    std::vector<std::vector<double>> measured;
+    std::vector<std::vector<double>> commanded;
+    void offer_pose(const JointPoseSample& s) override {
+      times_s.push_back(s.time_s);
+      measured.emplace_back(s.measured_rad.begin(), s.measured_rad.end());
+      commanded.emplace_back(s.commanded_rad.begin(), s.commanded_rad.end());
+    }
+  } kept;
+  SimulatedRobot r;
+  GaitStreamer streamer(r.bench.bus(), r.bench.clock(), r.joints, r.gait);
+  streamer.program_joints();
+  streamer.set_pose_sink(&kept);
+  std::vector<std::vector<double>> positions;
+  std::vector<std::vector<double>> setpoints;
+  std::vector<double> ends_s;
+  streamer.run({GaitCommand::forwards, r.gait.period_s}, [&](const GaitCycle& c) {
+    positions.emplace_back(c.positions_rad.begin(), c.positions_rad.end());
+    setpoints.emplace_back(c.setpoints_rad.begin(), c.setpoints_rad.end());
+    ends_s.push_back(c.end_time_s);
+    return true;
+  });
+  ASSERT_EQ(kept.measured.size(), streamer.cycles());
+  ASSERT_GT(kept.measured.size(), 10u);
+  EXPECT_EQ(kept.measured, positions);
+  EXPECT_EQ(kept.commanded, setpoints);
+  EXPECT_EQ(kept.times_s, ends_s);
+  // The robot moved: the last cycle's measured angles are not the zero pose.
+  double largest = 0.0;
+  for (double a : kept.measured.back()) largest = std::max(largest, std::abs(a));
+  EXPECT_GT(largest, 0.05);
 }
