@@ -79,7 +79,7 @@ find_package(PNG REQUIRED)
 find_package(glfw3 REQUIRED)
 dofbox_component(sim_robot
   SOURCES gait_playback.cpp robot_bench.cpp robot_dynamics.cpp robot_geometry.cpp robot_mjcf.cpp
-          robot_module_drive.cpp robot_world.cpp robot_look.cpp robot_renderer.cpp robot_video.cpp robot_view_window.cpp
+          robot_module_drive.cpp robot_world.cpp robot_look.cpp robot_renderer.cpp robot_video.cpp robot_view_window.cpp robot_floor_rest.cpp
   PUBLIC dofbox::sim dofbox::robot
   PRIVATE dofbox::mujoco OpenGL::EGL PNG::PNG glfw)
 

@@ -39,6 +39,7 @@
 #include "dofbox/robot/robot_gait.hpp"
 #include "dofbox/sim_robot/gait_playback.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
+#include "dofbox/sim_robot/robot_floor_rest.hpp"
 #include "dofbox/sim_robot/robot_view_window.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 
@@ -123,7 +124,7 @@ void show_bench(RobotViewWindow& window, const RobotDescription& robot, const Vi
   RobotWorld measured(robot, nominal_module_parameters());
   RobotWorld commanded(robot, nominal_module_parameters());
   window.annotate("robot", fmt::format("{} at {}", robot.name, o.port));
-  window.annotate("pose", "from encoder readings; base held where it started");
+  window.annotate("pose", "from encoder readings; base level, kept where it started, resting on the floor");
   window.annotate("ghost", "the position setpoints");
   std::vector<double> angles(joints.size());
   std::vector<double> targets(joints.size());
@@ -136,7 +137,9 @@ void show_bench(RobotViewWindow& window, const RobotDescription& robot, const Vi
       targets[j] = setpoint->to_si(raw[joints.size() + j]);
     }
     measured.set_joint_angles_rad(angles);
+    rest_on_floor(measured);
     commanded.set_joint_angles_rad(targets);
+    rest_on_floor(commanded);
     window.offer(measured, seconds_since(start), &commanded);
     ++cycles;
   }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 11, item 3's last sentence: at a real bench (--port) the video is rendered from
 # the encoder readings the exercise read anyway (the robot description posed by them,
-# its base held where it started). Run here against dofbox-sim --robot through its
+# its base level where it started, resting on the floor). Run here against dofbox-sim --robot through its
 # pseudo-terminal: ex09 --port writes video.mp4 (H.264, 960x540, 30 frames/s, lasting
 # the run's bench time) and figures/frames.png (not blank); summary.json says
 # "video.mp4"; --no-video still skips it.

@@ -6,6 +6,7 @@
 #include <fmt/ostream.h>
 
 #include "dofbox/module/module_parameters.hpp"
+#include "dofbox/sim_robot/robot_floor_rest.hpp"
 #include "dofbox/sim_robot/robot_view_window.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 #include "exercise_video.hpp"
@@ -80,10 +81,12 @@ void BenchPoses::offer_pose(const JointPoseSample& sample) {
   if (view_ != nullptr && view_->is_open()) {
     angles_.assign(sample.measured_rad.begin(), sample.measured_rad.end());
     measured_->set_joint_angles_rad(angles_);
+    rest_on_floor(*measured_);
     const bool ghost = sample.commanded_rad.size() == n;
     if (ghost) {
       angles_.assign(sample.commanded_rad.begin(), sample.commanded_rad.end());
       commanded_->set_joint_angles_rad(angles_);
+      rest_on_floor(*commanded_);
     }
     view_->offer(*measured_, sample.time_s, ghost ? commanded_.get() : nullptr);
   }
@@ -102,6 +105,7 @@ std::size_t BenchPoses::replay(ExerciseVideo& video) {
       video.annotate(notes_[note].key, notes_[note].text);
     }
     measured_->set_joint_angles_rad(samples_[i].measured_rad);
+    rest_on_floor(*measured_);
     video.offer(*measured_, samples_[i].time_s);
   }
   return samples_.size();

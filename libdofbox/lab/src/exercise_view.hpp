@@ -5,8 +5,9 @@
 // dofbox/lab/pose_sink.hpp) into the robot description's pose for the window and
 // records them for the video made from encoder readings.
 //
-// The base of a real robot is not measured: BenchPoses keeps it where the robot
-// stands in its model (its start), and the overlay says so.
+// The base of a real robot is not measured: BenchPoses keeps it level where the robot
+// stands in its model (its start), moved up or down to rest on the floor
+// (sim_robot/robot_floor_rest.hpp), and the overlay says so.
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -48,7 +49,7 @@ class ExerciseView {
 };
 
 /// The overlay line of a pose from a real bench.
-inline constexpr const char* kBenchPoseNote = "from encoder readings; base held where it started";
+inline constexpr const char* kBenchPoseNote = "from encoder readings; base level, kept where it started, resting on the floor";
 
 /// A real bench: every bus cycle's joint angles pose the robot description (measured,
 /// and the commanded pose as a ghost) for the view, and are kept for the video.
