@@ -114,7 +114,7 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
     video_ = open_exercise_video(name_, options_.no_video, out_);
     if (RobotBench* rb = simulated_robot()) {
       video_->attach(*rb, view_.get());
-    } else {
+    } else if ((view_ && view_->is_open()) || video_->recording()) {
       // A real bench: the poses come from the bus cycles (pose_sink()).
       bench_poses_ = std::make_unique<BenchPoses>(robot(), view_.get(), video_->recording());
     }
