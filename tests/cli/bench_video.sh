@@ -9,7 +9,10 @@ set -euo pipefail
 source "$(dirname "$0")/sim_helpers.bash" "$1" "$2"
 PY=$("$SRC/scripts/python_with_matplotlib.sh")
 start_sim --robot "$SRC/data/robots/inchworm.toml"
-"$BIN/ex09_gait_control" --port "$tmp/bench" --run forward:1,stop:0.5 --yes --out "$tmp/out" > "$tmp/run.log" 2>&1 \
+# --timeout-ms 2000: dofbox-sim --robot computes the robot's physics before it answers, which
+# on a loaded 2-core machine (ctest -j2) takes longer than the 50 ms a real translator
+# needs; this test is about the bench path, not its timing (timeouts: cli.dofbox_sim_faults).
+"$BIN/ex09_gait_control" --port "$tmp/bench" --timeout-ms 2000 --run forward:1,stop:0.5 --yes --out "$tmp/out" > "$tmp/run.log" 2>&1 \
   || { cat "$tmp/run.log"; fail "ex09 --port through dofbox-sim"; }
 grep "^video:" "$tmp/run.log"
 RUN=$tmp/out/ex09_gait_control/latest
@@ -35,7 +38,7 @@ assert json.load(open(run + "/summary.json"))["parameters"]["video"] == "video.m
 img = mpimg.imread(run + "/figures/frames.png")[:, :, :3]
 assert img.shape[1] > 1000 and img.std() > 0.05, (img.shape, img.std())
 PY
-"$BIN/ex09_gait_control" --port "$tmp/bench" --run forward:1 --yes --no-video --out "$tmp/out" > "$tmp/nov.log" 2>&1 \
+"$BIN/ex09_gait_control" --port "$tmp/bench" --timeout-ms 2000 --run forward:1 --yes --no-video --out "$tmp/out" > "$tmp/nov.log" 2>&1 \
   || { cat "$tmp/nov.log"; fail "ex09 --port --no-video"; }
 [ ! -e "$tmp/out/ex09_gait_control/latest/video.mp4" ] || fail "--no-video at a bench wrote video.mp4"
 stop_sim

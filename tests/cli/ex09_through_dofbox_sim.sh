@@ -9,10 +9,13 @@ start_sim --robot "$SRC/data/robots/inchworm.toml" --speed 2 --no-pace
 x_of() { ctl robot | awk '{print $4}'; }
 x0=$(x_of)
 out=$(ctl modules); expect_contains "$out" "ok modules 0x10" "robot modules"
-"$BIN/ex09_gait_control" --port "$tmp/bench" --run forward:4 --yes --no-video --out "$tmp/out" > "$tmp/fwd.log" 2>&1 \
+# --timeout-ms 2000: dofbox-sim --robot computes the robot's physics before it answers, which
+# on a loaded 2-core machine (ctest -j2) takes longer than the 50 ms a real translator
+# needs; this test is about the bench path, not its timing (timeouts: cli.dofbox_sim_faults).
+"$BIN/ex09_gait_control" --port "$tmp/bench" --timeout-ms 2000 --run forward:4 --yes --no-video --out "$tmp/out" > "$tmp/fwd.log" 2>&1 \
   || { cat "$tmp/fwd.log"; fail "ex09 forwards through dofbox-sim"; }
 x1=$(x_of)
-"$BIN/ex09_gait_control" --port "$tmp/bench" --run backward:4 --yes --no-video --out "$tmp/out" > "$tmp/bwd.log" 2>&1 \
+"$BIN/ex09_gait_control" --port "$tmp/bench" --timeout-ms 2000 --run backward:4 --yes --no-video --out "$tmp/out" > "$tmp/bwd.log" 2>&1 \
   || { cat "$tmp/bwd.log"; fail "ex09 backwards through dofbox-sim"; }
 x2=$(x_of)
 echo "centre of mass x: start $x0 m, after forward:4 $x1 m, after backward:4 $x2 m"
