@@ -57,6 +57,8 @@ done
 # ex06's gains within the register map (data/registers.toml): 70000 used to wrap to
 # 4464 and be programmed, -5 used to be ignored. Refused before the bench is opened
 # (refuse checks that nothing was printed: no "bench:" line).
+refuse ex09_gait_control "--timeout-ms: 0 is outside 1 .. 10000 ms" --timeout-ms 0 --out "$out"
+refuse ex01_reducer_efficiency "--timeout-ms: 20000 is outside 1 .. 10000 ms" --timeout-ms 20000 --out "$out"
 refuse ex06_step_response "--KP: 70000 is outside 0 .. 32767" --KP 70000 --out "$out"
 refuse ex06_step_response "--KP: -5 is outside 0 .. 32767" --KP -5 --out "$out"
 refuse ex06_step_response "--KD: '1.5' is not an integer (0 .. 32767 (register KD))" --KD 1.5 --out "$out"

@@ -36,6 +36,11 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
         ->check(CLI::IsMember(known_dialects()));
     app_.add_flag("--force", options_.force_port,
                   "use the port even when another program holds it open (prints a warning)");
+    // A slow USB adapter (latency timer 16 ms) or a simulated robot computing its physics
+    // before it answers (dofbox-sim --robot on a loaded machine) needs more than 50 ms.
+    app_.add_option("--timeout-ms", options_.timeout_ms, "per transaction attempt at a bench")
+        ->check(in_range(1.0, 10000.0, "ms"))
+        ->capture_default_str();
   }
   if (bench_ == ExerciseBench::module) {
     app_.add_option("--address", options_.address,
@@ -84,6 +89,7 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
   bench_options.seed = options_.seed;
   bench_options.dialect = options_.dialect;
   bench_options.force_port = options_.force_port;
+  bench_options.timeout_ms = options_.timeout_ms;
   if (kind_ == ExerciseBench::robot && options_.port.empty()) bench_options.robot = options_.robot.string();
   bench_ = std::make_unique<BenchConnection>(bench_options);
   if (SimulatedBench* sim = bench_->simulated_bench()) {

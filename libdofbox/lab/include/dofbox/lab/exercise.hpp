@@ -53,6 +53,7 @@ struct ExerciseOptions {
   std::string port;                 // empty: the simulated bench / robot
   std::string dialect{"checked"};
   bool force_port{false};           // --force: use a port another program holds
+  double timeout_ms{50.0};          // --timeout-ms: per transaction attempt at a bench
   std::string address;              // module under test ("0x10"); empty: the first found
   std::filesystem::path out;        // results root; empty: default_results_root()
   std::uint64_t seed{1};            // simulated bench: module i drawn with seed + i
