@@ -40,6 +40,11 @@ TEST(RobotSpeedRun, SimulatedRobotWalksBothWaysOverTheBus) {
   EXPECT_LT(r.backward_speed_m_per_s, -0.005);
   EXPECT_GE(std::abs(r.backward_distance_m), 0.2);
   EXPECT_GT(r.round_trip_speed_m_per_s, 0.005);
+  // Back and forth is run 0 walked back as many periods: it ends near the start (the
+  // two directions' speeds differ by ~10 %), at about the speed of either direction.
+  EXPECT_LT(std::abs(r.round_trip_return_m), 0.3 * r.forward_distance_m);
+  EXPECT_NEAR(r.round_trip_speed_m_per_s, 0.5 * (r.forward_speed_m_per_s - r.backward_speed_m_per_s),
+              0.2 * r.forward_speed_m_per_s);
   ASSERT_EQ(r.distance_measured_m.size(), r.distance_commanded_m.size());
   EXPECT_NEAR(r.distance_measured_m.back(), r.true_displacement_m, 1e-9);
   EXPECT_TRUE(std::isfinite(r.odometry_displacement_m));

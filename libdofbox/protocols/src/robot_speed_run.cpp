@@ -76,11 +76,12 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
 
   if (simulated) {
     // One walk: put back at the start, one period of blend-in, then periods until
-    // |along| >= target (and at least min_periods), then optionally as many reversed.
-    // Distances are along the walking direction: the heading the robot has when the
-    // counted periods start (robot_geometry.hpp).
+    // |along| >= target (and at least min_periods), then optionally as many reversed
+    // (the way back, logged as `back_run`). Distances are along the walking direction:
+    // the heading the robot has when the counted periods start (robot_geometry.hpp).
     struct Walk {
-      double along_out, along_end, lateral_end, heading_change_rad, time_s, odo_dx;
+      double along_out, lateral_out, heading_change_out_rad, time_out_s, odo_dx_out;
+      double along_end, time_s;
       int periods;
     };
     auto floor_pose = [&] {
@@ -88,8 +89,8 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
       simulated->with_world([&](RobotWorld& w, std::vector<ModuleJointDrive*>&) { pose = robot_floor_pose(w); });
       return pose;
     };
-    auto walk = [&](int run, GaitCommand command, int min_periods, bool back_and_forth,
-                    std::vector<double>* per_period) {
+    constexpr int kNoBackRun = -1;
+    auto walk = [&](int run, GaitCommand command, int min_periods, int back_run, std::vector<double>* per_period) {
       simulated->restart(MjcfOptions{});
       streamer.program_joints();
       streamer.run({command, T});  // blend-in, not counted
@@ -104,52 +105,57 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
       double along_prev = 0.0;
       auto one_period = [&](GaitCommand c) {
         const double begin = clock.now_s();
+        const double run_id = static_cast<double>(c == command ? run : back_run);
         streamer.run({c, T}, [&](const GaitCycle& cycle) {
           q.assign(cycle.positions_rad.begin(), cycle.positions_rad.end());
           odo_x = odometry.update(q);
           const WalkDisplacement d = walk_displacement(start, floor_pose());
-          results.append({static_cast<double>(run), cycle.end_time_s - t0,
+          results.append({run_id, cycle.end_time_s - t0,
                           static_cast<double>(periods) + (cycle.end_time_s - begin) / T, d.along_m, odo_x - odo_x0,
                           d.lateral_m, d.heading_change_rad});
           return true;
         });
         ++periods;
         now = walk_displacement(start, floor_pose());
-        results.append({static_cast<double>(run), clock.now_s() - t0, static_cast<double>(periods), now.along_m,
+        results.append({run_id, clock.now_s() - t0, static_cast<double>(periods), now.along_m,
                         odo_x - odo_x0, now.lateral_m, now.heading_change_rad});
         if (per_period) per_period->push_back(now.along_m - along_prev);
         along_prev = now.along_m;
       };
       while ((periods < min_periods || std::abs(along_prev) < target) && periods < 400) one_period(command);
-      const int out_periods = periods;
-      const double out_along = along_prev;
-      if (back_and_forth) {
-        for (int p = 0; p < out_periods; ++p) one_period(reverse(command));
+      Walk w{along_prev, now.lateral_m, now.heading_change_rad, clock.now_s() - t0, odo_x - odo_x0, 0, 0, periods};
+      if (back_run != kNoBackRun) {
+        for (int p = 0; p < w.periods; ++p) one_period(reverse(command));
       }
-      return Walk{out_along, along_prev, now.lateral_m, now.heading_change_rad, clock.now_s() - t0,
-                  odo_x - odo_x0, out_periods};
+      w.along_end = along_prev;
+      w.time_s = clock.now_s() - t0;
+      return w;
     };
+    // Back and forth is the forwards run walked back: the same number of periods
+    // reversed from where it ended (run 2 in the log), as a student walks a robot out
+    // and back. A walk of its own from the start would repeat the forwards run's
+    // ~27 periods exactly (the simulation is deterministic): a quarter of the
+    // exercise's physics for no new measurement (issue 13, the lab's time).
     std::vector<double> per_period;
-    const Walk f = walk(0, GaitCommand::forwards, repetitions + (ex.quick() ? 4 : 10), false, &per_period);
+    const Walk f = walk(0, GaitCommand::forwards, repetitions + (ex.quick() ? 4 : 10), 2, &per_period);
     rep.assign(per_period.begin(), per_period.begin() + std::min<std::size_t>(per_period.size(), repetitions));
     double c = 0.0;
-    for (double d : per_period) r.distance_measured_m.push_back(c += d);
-    r.forward_distance_m = f.along_end;
-    r.forward_time_s = f.time_s;
-    r.forward_speed_m_per_s = f.along_end / f.time_s;
-    r.forward_lateral_drift_m = f.lateral_end;
-    r.forward_heading_change_deg = f.heading_change_rad * 180.0 / M_PI;
-    r.odometry_displacement_m = f.odo_dx;
-    r.true_displacement_m = f.along_end;
-    const Walk b = walk(1, GaitCommand::backwards, 1, false, nullptr);
-    r.backward_distance_m = b.along_end;
-    r.backward_time_s = b.time_s;
-    r.backward_speed_m_per_s = b.along_end / b.time_s;
-    r.backward_lateral_drift_m = b.lateral_end;
-    r.backward_heading_change_deg = b.heading_change_rad * 180.0 / M_PI;
-    const Walk rt = walk(2, GaitCommand::forwards, 1, true, nullptr);
-    r.round_trip_speed_m_per_s = (std::abs(rt.along_out) + std::abs(rt.along_end - rt.along_out)) / rt.time_s;
-    r.round_trip_return_m = rt.along_end;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(f.periods); ++i) r.distance_measured_m.push_back(c += per_period[i]);
+    r.forward_distance_m = f.along_out;
+    r.forward_time_s = f.time_out_s;
+    r.forward_speed_m_per_s = f.along_out / f.time_out_s;
+    r.forward_lateral_drift_m = f.lateral_out;
+    r.forward_heading_change_deg = f.heading_change_out_rad * 180.0 / M_PI;
+    r.odometry_displacement_m = f.odo_dx_out;
+    r.true_displacement_m = f.along_out;
+    r.round_trip_speed_m_per_s = (std::abs(f.along_out) + std::abs(f.along_end - f.along_out)) / f.time_s;
+    r.round_trip_return_m = f.along_end;
+    const Walk b = walk(1, GaitCommand::backwards, 1, kNoBackRun, nullptr);
+    r.backward_distance_m = b.along_out;
+    r.backward_time_s = b.time_out_s;
+    r.backward_speed_m_per_s = b.along_out / b.time_out_s;
+    r.backward_lateral_drift_m = b.lateral_out;
+    r.backward_heading_change_deg = b.heading_change_out_rad * 180.0 / M_PI;
   } else {
     // At the bench: the same streaming, distances and times typed by the student.
     BenchOperator& op = ex.bench_operator();
