@@ -30,3 +30,24 @@ set_tests_properties(architecture.bus_including_sim_does_not_compile PROPERTIES
 add_test(NAME architecture.bench_side_headers_read_no_simulation
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/bench_side_includes.sh
                  ${CMAKE_BINARY_DIR}/libdofbox/CMakeFiles/dofbox_bench_side_headers.dir ${CMAKE_BINARY_DIR})
+
+# A sanitized build also runs a program with planted bugs (tests/sanitizers/canary.cpp):
+# each test passes only when its sanitizer names the bug, so a sanitized run that has
+# silently lost its instrumentation fails. The canary reports on its own stderr (its
+# ASAN_OPTIONS replace check.sh's log_path, which would fail the run on purpose).
+if(DOFBOX_SANITIZE)
+  add_executable(sanitizer_canary sanitizers/canary.cpp)
+  # -O0 keeps the planted bugs as written: no folding of the overflow, no hoisting.
+  target_compile_options(sanitizer_canary PRIVATE -O0)
+  foreach(case "heap-overflow;AddressSanitizer: heap-buffer-overflow"
+               "signed-overflow;runtime error: signed integer overflow"
+               "leak;LeakSanitizer: detected memory leaks")
+    list(GET case 0 mode)
+    list(GET case 1 expected)
+    string(REPLACE "-" "_" test_name "${mode}")
+    add_test(NAME sanitizers.catches_${test_name} COMMAND sanitizer_canary ${mode})
+    set_tests_properties(sanitizers.catches_${test_name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "${expected}"
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1;LSAN_OPTIONS=")
+  endforeach()
+endif()

@@ -19,6 +19,7 @@
 #include <mujoco/mujoco.h>
 
 #include "dofbox/sim_robot/robot_world.hpp"
+#include "gl_libraries_kept_loaded.hpp"
 
 namespace dofbox {
 namespace {
@@ -103,6 +104,7 @@ struct RobotViewWindow::Impl {
       return;
     }
     glfwMakeContextCurrent(window);
+    detail::keep_gl_libraries_loaded_for_leak_check();  // sanitized builds only: why in its header
     glfwSwapInterval(0);  // pacing is ours (max_frames_per_s); vsync would block a frame
     glfwSetWindowUserPointer(window, this);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
