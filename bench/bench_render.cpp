@@ -6,7 +6,15 @@
 //                        video per wall second and the wall time against the same
 //                        stepping without a video;
 //   (c) an exercise:     ex09 (--run forward:N) with the video and with --no-video,
-//                        wall time of each (best of --repeats), when --bin is given.
+//                        wall time of each (best of --repeats), when --bin is given;
+//   (d) the live view:   frames/s drawn by RobotViewWindow (a GLFW window: run under
+//                        xvfb-run or on a desktop) while the gait steps at real time
+//                        (RealTimePacer, as --view does), at the window's 30 frames/s
+//                        cap and uncapped; "skipped: no display" without one;
+//   (e) the bench video: a real bench's video is rendered after the run from the kept
+//                        encoder poses (BenchPoses): the gait's joint angles at a bus
+//                        cycle rate of 100 Hz posed by EncoderPosedRobot (base by
+//                        contact odometry), poses/s, then fed to RobotVideo, frames/s.
 // Target: >= 30 frames of video per wall second (a video at least as fast as real time).
 #include <sys/wait.h>
 
@@ -18,15 +26,19 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include "dofbox/base/real_time_pacer.hpp"
 #include "dofbox/robot/robot_gait.hpp"
+#include "dofbox/sim_robot/encoder_posed_robot.hpp"
 #include "dofbox/sim_robot/gait_playback.hpp"
 #include "dofbox/sim_robot/robot_renderer.hpp"
 #include "dofbox/sim_robot/robot_video.hpp"
+#include "dofbox/sim_robot/robot_view_window.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 
 namespace {
@@ -158,6 +170,83 @@ int main(int argc, char** argv) {
     std::filesystem::remove_all(out);
     fmt::print("  (c) ex09 --run forward:6: {:.2f} s with the video, {:.2f} s with --no-video ({:.2f}x)\n", best_on,
                best_off, best_on / best_off);
+  }
+  // (d) The live view: the window's drawing rate while the physics runs at real time.
+  auto live_view = [&](double max_frames_per_s, double seconds) -> std::string {
+    ViewOptions options;
+    options.width = width;
+    options.height = height;
+    options.title = "bench_render";
+    options.max_frames_per_s = max_frames_per_s;
+    RobotViewWindow window(options);  // ViewUnavailable without a display
+    RobotWorld world(robot, module);
+    play_gait_with_pd(world, gait, GaitDirection::forwards);
+    RealTimePacer pacer(1.0);
+    world.set_step_observer([&](const RobotWorld& w) {
+      window.offer(w, w.time_s());
+      pacer.hold(w.time_s());
+    });
+    world.step_for(seconds);
+    window.close();
+    const double span = window.drawing_span_s();
+    const double drawn_fps = span > 0 ? static_cast<double>(window.frames_drawn() - 1) / span : 0.0;
+    return fmt::format("{:.1f} frames/s ({} frames, {})", drawn_fps, window.frames_drawn(), window.gl_renderer());
+  };
+  try {
+    const double seconds = std::max(2.0, simulated_s / 2);
+    const std::string capped = live_view(30.0, seconds);
+    const std::string uncapped = live_view(1000.0, seconds);
+    fmt::print("  (d) live view, {:.0f} s of gait at real time: {} at the window's cap of 30; uncapped {}\n", seconds,
+               capped, uncapped);
+  } catch (const ViewUnavailable& e) {
+    fmt::print("  (d) live view: skipped: no display ({})\n", e.what());
+  }
+
+  // (e) The bench video: encoder poses at 100 Hz, posed with the base by contact
+  // odometry, then rendered and encoded (what the exercise does after a bench run).
+  {
+    ModuleDrivenWorld sim = make_module_driven_world(robot, module);
+    play_gait_with_modules(sim, gait, GaitDirection::forwards);
+    std::vector<std::vector<double>> cycles;
+    const long steps_per_cycle = std::lround(0.01 / sim.world->timestep_s());
+    for (double t = 0; t < simulated_s; t += 0.01) {
+      for (long k = 0; k < steps_per_cycle; ++k) sim.world->step();
+      std::vector<double> q(sim.world->joint_count());
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] = sim.world->joint_angle_rad(j);
+      cycles.push_back(std::move(q));
+    }
+    double best_pose_s = 1e300;
+    double best_bench_video_s = 1e300;
+    std::int64_t bench_frames = 0;
+    double moved_m = 0;
+    for (int r = 0; r < repeats; ++r) {
+      {
+        EncoderPosedRobot posed(robot);
+        const auto start = std::chrono::steady_clock::now();
+        for (const auto& q : cycles) posed.pose(q);
+        best_pose_s = std::min(best_pose_s, seconds_since(start));
+        moved_m = posed.moved_m();
+      }
+      {
+        VideoOptions options;
+        options.width = width;
+        options.height = height;
+        const auto start = std::chrono::steady_clock::now();
+        EncoderPosedRobot posed(robot);
+        RobotVideo video(mp4, options);
+        video.annotate("pose", "from encoder readings");
+        for (std::size_t i = 0; i < cycles.size(); ++i) video.offer(posed.pose(cycles[i]), 0.01 * static_cast<double>(i + 1));
+        const RobotVideo::Result result = video.finish({});
+        best_bench_video_s = std::min(best_bench_video_s, seconds_since(start));
+        bench_frames = result.frames;
+      }
+    }
+    std::filesystem::remove(mp4);
+    fmt::print("  (e) bench video from encoder poses: {} bus cycles (100 Hz) posed in {:.3f} s ({:.0f} poses/s, the "
+               "base moved {:+.0f} mm by contact odometry); posed + rendered + encoded: {} frames in {:.2f} s = {:.1f} "
+               "frames/s\n",
+               cycles.size(), best_pose_s, static_cast<double>(cycles.size()) / best_pose_s, moved_m * 1e3,
+               bench_frames, best_bench_video_s, static_cast<double>(bench_frames) / best_bench_video_s);
   }
   fmt::print("load average at the end: {}\n", load_average());
   return 0;

@@ -4,6 +4,7 @@
 # against the allowed direction (docs/architecture.md) fails to compile:
 #
 #   base -> module -> analysis, results -> bus -> robot -> sim -> sim_robot -> lab -> protocols
+#   (and robot -> analysis: a robot's odometry; analysis -> sim_robot, privately)
 #
 # Third-party libraries are linked PRIVATE wherever no public header needs them, so
 # that a component's users (and the fuzzers) do not inherit MuJoCo, matio or Boost.
@@ -25,7 +26,7 @@ function(dofbox_component name)
 endfunction()
 
 dofbox_component(base
-  SOURCES atomic_file.cpp clock.cpp data_file.cpp install_paths.cpp interrupt.cpp linear_fit.cpp
+  SOURCES atomic_file.cpp clock.cpp data_file.cpp install_paths.cpp interrupt.cpp linear_fit.cpp real_time_pacer.cpp
           sample_statistics.cpp
   PUBLIC fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
 configure_file(base/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/dofbox/base/version.hpp @ONLY)
@@ -42,12 +43,6 @@ dofbox_component(module
           module_plant.cpp module_sensors.cpp module_variation.cpp reducer.cpp register_map.cpp torque_rating.cpp
   PUBLIC dofbox::base)
 
-dofbox_component(analysis
-  SOURCES backlash_analysis.cpp chain_odometry.cpp contact_odometry.cpp efficiency_analysis.cpp module_linear_model.cpp pd_design.cpp
-          plant_identification.cpp position_loop_design.cpp resolution_analysis.cpp step_metrics.cpp
-          support_polygon.cpp transfer_function.cpp
-  PUBLIC dofbox::module
-  PRIVATE Eigen3::Eigen)
 
 dofbox_component(results
   SOURCES csv_log.cpp mat_file.cpp plausibility.cpp result_folder.cpp result_writer.cpp summary_json.cpp
@@ -65,6 +60,14 @@ dofbox_component(robot
   SOURCES robot_description.cpp robot_gait.cpp robot_kinematics.cpp
   PUBLIC dofbox::module Eigen3::Eigen)
 
+# robot: the robot's own odometry (robot_odometry.hpp) poses the robot description.
+dofbox_component(analysis
+  SOURCES backlash_analysis.cpp chain_odometry.cpp contact_odometry.cpp efficiency_analysis.cpp module_linear_model.cpp pd_design.cpp
+          plant_identification.cpp position_loop_design.cpp resolution_analysis.cpp robot_odometry.cpp step_metrics.cpp
+          support_polygon.cpp transfer_function.cpp
+  PUBLIC dofbox::module dofbox::robot
+  PRIVATE Eigen3::Eigen)
+
 dofbox_component(sim
   SOURCES devantech_emulation.cpp in_process_transport.cpp pseudo_terminal.cpp pty_device_host.cpp simulated_bench.cpp
           simulated_module.cpp simulated_step_check.cpp translator_device.cpp
@@ -80,15 +83,17 @@ find_package(glfw3 REQUIRED)
 dofbox_component(sim_robot
   SOURCES gait_playback.cpp robot_bench.cpp robot_dynamics.cpp robot_geometry.cpp robot_mjcf.cpp
           robot_module_drive.cpp robot_world.cpp robot_look.cpp robot_renderer.cpp robot_video.cpp robot_view_window.cpp robot_floor_rest.cpp
+          overlay_lines.cpp encoder_posed_robot.cpp
   PUBLIC dofbox::sim dofbox::robot
-  PRIVATE dofbox::mujoco OpenGL::EGL PNG::PNG glfw)
+  PRIVATE dofbox::analysis dofbox::mujoco OpenGL::EGL PNG::PNG glfw)
 
 # The bench side of a program: opening the bench, operators, the exercise lifecycle.
 # Its public headers name no simulation header (checked by dofbox_bench_side_headers
 # below); the simulated bench it can open is linked privately.
 dofbox_component(lab
   SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_streaming.cpp position_moves.cpp
-          protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp upstream_input.cpp
+          protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp robot_wait_clock.cpp
+          upstream_input.cpp
   PUBLIC dofbox::bus dofbox::results dofbox::robot CLI11::CLI11
   PRIVATE dofbox::sim_robot)
 

@@ -7,7 +7,7 @@
 //       a real robot: every bus cycle reads each module's encoder position and position
 //       setpoint (reads only: nothing is written, no motor is touched) and poses the
 //       robot description with them, the setpoints as a translucent ghost. The base is
-//       not measured: it stays where the robot stands in its model (the overlay says so).
+//       not measured: contact odometry places it (sim_robot/encoder_posed_robot.hpp).
 //
 // --screenshot FILE with --frames N (default 30) or --seconds S: writes the window's
 // picture as a PNG after N frames drawn (or S seconds) and exits 0 (the CI test runs
@@ -39,7 +39,7 @@
 #include "dofbox/robot/robot_gait.hpp"
 #include "dofbox/sim_robot/gait_playback.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
-#include "dofbox/sim_robot/robot_floor_rest.hpp"
+#include "dofbox/sim_robot/encoder_posed_robot.hpp"
 #include "dofbox/sim_robot/robot_view_window.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 
@@ -121,10 +121,9 @@ void show_bench(RobotViewWindow& window, const RobotDescription& robot, const Vi
   std::vector<CycleRead> reads;
   for (std::uint8_t a : joints) reads.push_back({a, position});
   for (std::uint8_t a : joints) reads.push_back({a, setpoint});
-  RobotWorld measured(robot, nominal_module_parameters());
-  RobotWorld commanded(robot, nominal_module_parameters());
+  EncoderPosedRobot posed(robot);  // the base by contact odometry, as the exercises' view and video
   window.annotate("robot", fmt::format("{} at {}", robot.name, o.port));
-  window.annotate("pose", "from encoder readings; base level, kept where it started, resting on the floor");
+  window.annotate("pose", "from encoder readings; base placed by contact odometry (no slip)");
   window.annotate("ghost", "the position setpoints");
   std::vector<double> angles(joints.size());
   std::vector<double> targets(joints.size());
@@ -136,15 +135,13 @@ void show_bench(RobotViewWindow& window, const RobotDescription& robot, const Vi
       angles[j] = position->to_si(raw[j]);
       targets[j] = setpoint->to_si(raw[joints.size() + j]);
     }
-    measured.set_joint_angles_rad(angles);
-    rest_on_floor(measured);
-    commanded.set_joint_angles_rad(targets);
-    rest_on_floor(commanded);
-    window.offer(measured, seconds_since(start), &commanded);
+    const RobotWorld& measured = posed.pose(angles);
+    window.offer(measured, seconds_since(start), &posed.pose_commanded(targets));
     ++cycles;
   }
   const double span = seconds_since(start);
-  fmt::print("bus: {} cycles in {:.1f} s ({:.0f} cycles/s)\n", cycles, span, span > 0 ? static_cast<double>(cycles) / span : 0.0);
+  fmt::print("bus: {} cycles in {:.1f} s ({:.0f} cycles/s); the base moved {:+.1f} mm by contact odometry\n", cycles,
+             span, span > 0 ? static_cast<double>(cycles) / span : 0.0, posed.moved_m() * 1e3);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Issue 11, item 3's last sentence: at a real bench (--port) the video is rendered from
 # the encoder readings the exercise read anyway (the robot description posed by them,
-# its base level where it started, resting on the floor). Run here against dofbox-sim --robot through its
+# its base placed by contact odometry, resting on the floor), and the distance that base
+# moved is compared with what the simulated robot walked. Run here against dofbox-sim --robot through its
 # pseudo-terminal: ex09 --port writes video.mp4 (H.264, 960x540, 30 frames/s, lasting
 # the run's bench time) and figures/frames.png (not blank); summary.json says
 # "video.mp4"; --no-video still skips it.
@@ -12,9 +13,29 @@ start_sim --robot "$SRC/data/robots/inchworm.toml"
 # --timeout-ms 2000: dofbox-sim --robot computes the robot's physics before it answers, which
 # on a loaded 2-core machine (ctest -j2) takes longer than the 50 ms a real translator
 # needs; this test is about the bench path, not its timing (timeouts: cli.dofbox_sim_faults).
-"$BIN/ex09_gait_control" --port "$tmp/bench" --timeout-ms 2000 --run forward:1,stop:0.5 --yes --out "$tmp/out" > "$tmp/run.log" 2>&1 \
+com_x() { ctl robot | sed -n 's/^ok robot centre_of_mass \([-0-9.e]*\) .*/\1/p'; }
+x_before=$(com_x)
+"$BIN/ex09_gait_control" --port "$tmp/bench" --timeout-ms 2000 --run forward:3,stop:0.5 --yes --out "$tmp/out" > "$tmp/run.log" 2>&1 \
   || { cat "$tmp/run.log"; fail "ex09 --port through dofbox-sim"; }
+x_after=$(com_x)
 grep "^video:" "$tmp/run.log"
+# The base placed by contact odometry from the encoder readings against what MuJoCo's
+# robot behind the port walked (its centre of mass; after whole periods and a stop the
+# chain is straight, so base and centre of mass moved alike). ~19 mm per period, the
+# first period blended in. Tolerance 0.5 .. 1.5: the no-slip estimate leaves out the
+# feet's slip (ex10 over 27 periods: 0.97) and this run is short; a wrong sign, or the
+# base held in place (the old +0 mm), fails.
+odo_mm=$(sed -n 's/^video: the base placed by contact odometry moved \([-+0-9.]*\) mm along x/\1/p' "$tmp/run.log")
+[ -n "$odo_mm" ] || fail "no 'the base placed by contact odometry moved' line"
+"$PY" - "$x_before" "$x_after" "$odo_mm" <<'PY'
+import sys
+walked_mm = (float(sys.argv[2]) - float(sys.argv[1])) * 1e3
+odo_mm = float(sys.argv[3])
+print(f"MuJoCo's robot behind the port walked {walked_mm:+.1f} mm; the encoder-posed base {odo_mm:+.1f} mm "
+      f"(ratio {odo_mm / walked_mm:.2f})")
+assert walked_mm > 20, walked_mm
+assert 0.5 < odo_mm / walked_mm < 1.5, (odo_mm, walked_mm)
+PY
 RUN=$tmp/out/ex09_gait_control/latest
 grep -q "^video: rendering [1-9][0-9]* bus cycles of encoder readings" "$tmp/run.log" || fail "no bus cycles kept for the video"
 frames=$(sed -n 's/^video: .*video.mp4 (\([0-9]*\) frames.*/\1/p' "$tmp/run.log")

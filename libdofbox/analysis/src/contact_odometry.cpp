@@ -40,7 +40,13 @@ std::vector<std::size_t> convex_hull(const std::vector<Eigen::Vector2d>& p) {
 
 }  // namespace
 
-double ContactOdometry::update(const std::vector<WalkPlanePoint>& points, const WalkPlanePoint& com_xz, double x0) {
+WalkPlanePoint WalkPlanePlacement::apply(const WalkPlanePoint& p) const {
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  return {c * p.x_m - s * p.z_m + shift_x_m, s * p.x_m + c * p.z_m + lift_z_m};
+}
+
+ContactOdometry::Support ContactOdometry::find_support(const std::vector<WalkPlanePoint>& points,
+                                                       const WalkPlanePoint& com_xz) const {
   std::vector<Eigen::Vector2d> p;
   p.reserve(points.size());
   for (const WalkPlanePoint& q : points) p.emplace_back(q.x_m, q.z_m);
@@ -71,14 +77,30 @@ double ContactOdometry::update(const std::vector<WalkPlanePoint>& points, const 
       normal = n;
     }
   }
-  if (best < -1.5) return x_m_;  // degenerate shape: keep the estimate
-  normal_x_ = normal.x();
-  normal_z_ = normal.y();
+  Support support;
+  if (best < -1.5) return support;  // degenerate shape
+  support.found = true;
+  support.normal_x = normal.x();
+  support.normal_z = normal.y();
   // Rotate the body so that the support's normal points straight down (0, -1).
-  const double angle = std::atan2(-1.0, 0.0) - std::atan2(normal.y(), normal.x());
-  const double c = std::cos(angle), s = std::sin(angle);
+  support.angle_rad = std::atan2(-1.0, 0.0) - std::atan2(normal.y(), normal.x());
+  const double c = std::cos(support.angle_rad), s = std::sin(support.angle_rad);
+  support.floor_level = s * a.x() + c * a.y();
+  return support;
+}
+
+double ContactOdometry::update(const std::vector<WalkPlanePoint>& points, const WalkPlanePoint& com_xz, double x0) {
+  const Support support = find_support(points, com_xz);
+  if (!support.found) return x_m_;  // degenerate shape: keep the estimate
+  std::vector<Eigen::Vector2d> p;
+  p.reserve(points.size());
+  for (const WalkPlanePoint& q : points) p.emplace_back(q.x_m, q.z_m);
+  const Eigen::Vector2d com(com_xz.x_m, com_xz.z_m);
+  normal_x_ = support.normal_x;
+  normal_z_ = support.normal_z;
+  const double c = std::cos(support.angle_rad), s = std::sin(support.angle_rad);
   auto x_of = [&](const Eigen::Vector2d& q) { return c * q.x() - s * q.y(); };
-  const double floor_level = s * a.x() + c * a.y();
+  const double floor_level = support.floor_level;
   std::vector<std::size_t> stance;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (std::abs((s * p[i].x() + c * p[i].y()) - floor_level) < 1e-6) stance.push_back(i);
@@ -97,20 +119,31 @@ double ContactOdometry::update(const std::vector<WalkPlanePoint>& points, const 
   double shift = 0.0;
   if (!started_) {
     shift = x0 - com_x;
+    anchor_ = nearest(stance);
     started_ = true;
   } else {
     std::vector<std::size_t> kept;
     for (std::size_t i : stance) {
       if (std::find(stance_.begin(), stance_.end(), i) != stance_.end()) kept.push_back(i);
     }
-    const std::size_t anchor = nearest(kept.empty() ? stance : kept);
-    shift = world_x_[anchor] - x_of(p[anchor]);
+    anchor_ = nearest(kept.empty() ? stance : kept);
+    shift = world_x_[anchor_] - x_of(p[anchor_]);
   }
   world_x_.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) world_x_[i] = x_of(p[i]) + shift;
   stance_ = std::move(stance);
   x_m_ = com_x + shift;
+  placement_ = {support.angle_rad, shift, -floor_level};
   return x_m_;
+}
+
+WalkPlanePlacement ContactOdometry::place(const std::vector<WalkPlanePoint>& points, const WalkPlanePoint& com) const {
+  const Support support = find_support(points, com);
+  if (!support.found) return placement_;
+  WalkPlanePlacement out{support.angle_rad, 0.0, -support.floor_level};
+  const WalkPlanePoint turned = out.apply(started_ ? points[anchor_] : com);
+  out.shift_x_m = (started_ ? world_x_[anchor_] : 0.0) - turned.x_m;
+  return out;
 }
 
 }  // namespace dofbox

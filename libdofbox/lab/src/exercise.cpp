@@ -21,6 +21,7 @@
 #include "dofbox/sim_robot/robot_world.hpp"
 #include "exercise_video.hpp"
 #include "exercise_view.hpp"
+#include "robot_wait_clock.hpp"
 
 namespace dofbox {
 
@@ -58,6 +59,21 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
     app_.add_option("--view-screenshot", options_.view_screenshot,
                     "write the live view's last frame to this PNG when the run ends (implies --view)")
         ->check(non_empty("a file"));
+    // Slower than 0.05 x would hold a bus transaction's physics (a few ms of wire time)
+    // for longer than the simulated bench's reply timeout allows for comfort.
+    app_.add_option("--view-speed", options_.view_speed,
+                    "with --view on the simulated robot: simulated seconds shown per wall second "
+                    "(1 = real time; 0 = as fast as it computes), 0 or 0.05 .. 100")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+              const std::string problem = in_range(0.0, 100.0, "x real time")(text);
+              if (!problem.empty()) return problem;
+              const double v = std::stod(text);
+              if (v > 0.0 && v < 0.05) return fmt::format("{} is neither 0 (unpaced) nor in 0.05 .. 100 x real time", text);
+              return std::string();
+            },
+            "0 or 0.05 .. 100"))
+        ->capture_default_str();
   }
   app_.add_option("--out", options_.out, "results folder (default: results/)")->check(non_empty("a folder"));
   app_.add_option("--seed", options_.seed, "seed of the simulated bench (one per kit; module i drawn with seed + i)")
@@ -120,6 +136,7 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
     video_ = open_exercise_video(name_, options_.no_video, out_);
     if (RobotBench* rb = simulated_robot()) {
       video_->attach(*rb, view_.get());
+      if (view_ && view_->paced()) wait_clock_ = std::make_unique<RobotWaitClock>(bench_->clock(), *rb);
     } else if ((view_ && view_->is_open()) || video_->recording()) {
       // A real bench: the poses come from the bus cycles (pose_sink()).
       bench_poses_ = std::make_unique<BenchPoses>(robot(), view_.get(), video_->recording());
@@ -161,6 +178,8 @@ const Gait& Exercise::gait() {
   return *gait_;
 }
 
+Clock& Exercise::clock() { return wait_clock_ ? *wait_clock_ : bench().clock(); }
+
 SimulatedBench* Exercise::simulated_bench() { return bench_ ? bench_->simulated_bench() : nullptr; }
 
 RobotBench* Exercise::simulated_robot() { return bench_ ? bench_->robot_bench() : nullptr; }
@@ -176,7 +195,9 @@ void Exercise::annotate(const std::string& text, const std::string& key) {
 
 ExerciseView* Exercise::ensure_view() {
   if (!view_ && (options_.view || !options_.view_screenshot.empty())) {
-    view_ = std::make_unique<ExerciseView>(name_, options_.view_screenshot, out_);
+    // At a bench the poses come at the bus's own (real) pace: nothing to hold back.
+    view_ = std::make_unique<ExerciseView>(name_, options_.view_screenshot, simulated() ? options_.view_speed : 0.0,
+                                           out_);
   }
   return view_.get();
 }
@@ -220,6 +241,8 @@ void Exercise::finish_video() noexcept {
       fmt::print(out_, "video: rendering {} bus cycles of encoder readings\n", bench_poses_->cycles());
       out_.flush();
       bench_poses_->replay(*video_);
+      fmt::print(out_, "video: the base placed by contact odometry moved {:+.1f} mm along x\n",
+                 bench_poses_->replayed_moved_m() * 1e3);
     } catch (const std::exception& e) {
       std::cerr << "video: " << e.what() << "\n";
     }

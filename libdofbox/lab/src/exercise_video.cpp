@@ -62,7 +62,10 @@ void ExerciseVideo::attach(RobotBench& bench, ExerciseView* view) {
   bench_ = &bench;
   bench.set_step_observer([v, view](const RobotWorld& w, double t) {
     if (v != nullptr) v->offer(w, t);
-    if (view != nullptr) view->offer(w, t);
+    if (view != nullptr) {
+      view->offer(w, t);
+      view->pace(t);  // --view-speed: the physics waits for the wall clock here
+    }
   });
 }
 
@@ -73,7 +76,10 @@ void ExerciseVideo::film(RobotWorld& world, ExerciseView* view) {
   const double offset = (last < 0 || v == nullptr ? 0.0 : last + 1.0 / v->options().fps) - world.time_s();
   world.set_step_observer([v, view, offset](const RobotWorld& w) {
     if (v != nullptr) v->offer(w, w.time_s() + offset);
-    if (view != nullptr) view->offer(w, w.time_s() + offset);
+    if (view != nullptr) {
+      view->offer(w, w.time_s() + offset);
+      view->pace(w.time_s() + offset);
+    }
   });
 }
 

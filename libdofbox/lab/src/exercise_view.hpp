@@ -2,12 +2,12 @@
 // The live view of a robot exercise (--view, issue 11; private to lab like
 // exercise_video.hpp): ExerciseView owns the RobotViewWindow (sim_robot), and, at a
 // real bench, BenchPoses turns the joint angles of every bus cycle (a PoseSink, see
-// dofbox/lab/pose_sink.hpp) into the robot description's pose for the window and
-// records them for the video made from encoder readings.
+// dofbox/lab/pose_sink.hpp) into the robot description's pose for the window (its base
+// placed by contact odometry) and records them for the video made from encoder readings.
 //
-// The base of a real robot is not measured: BenchPoses keeps it level where the robot
-// stands in its model (its start), moved up or down to rest on the floor
-// (sim_robot/robot_floor_rest.hpp), and the overlay says so.
+// Pacing: a simulated run steps its physics much faster than real time; with a speed
+// (--view-speed, 1 = real time) the simulated robot's step observer calls pace() after
+// offer(), which holds the physics back to wall time x speed (base/real_time_pacer.hpp).
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -23,19 +23,28 @@ namespace dofbox {
 class RobotViewWindow;
 class RobotWorld;
 class ExerciseVideo;
+class RealTimePacer;
+class EncoderPosedRobot;
 
 class ExerciseView {
  public:
   /// Opens the window titled `name`, or prints one line why none can be opened (then
   /// is_open() is false and every call does nothing). `screenshot`: a PNG of the last
-  /// frame when the view closes (empty: none).
-  ExerciseView(const std::string& name, const std::filesystem::path& screenshot, std::ostream& out);
+  /// frame when the view closes (empty: none). `pace_speed`: simulated seconds shown per
+  /// wall second by pace() (0: pace() does nothing; a real bench runs in real time anyway).
+  ExerciseView(const std::string& name, const std::filesystem::path& screenshot, double pace_speed,
+               std::ostream& out);
   ~ExerciseView();
   ExerciseView(const ExerciseView&) = delete;
   ExerciseView& operator=(const ExerciseView&) = delete;
 
   bool is_open() const;
   void offer(const RobotWorld& world, double time_s, const RobotWorld* ghost = nullptr);
+  /// Simulated physics at `simulated_s`: waits until that time is due at the pace speed,
+  /// while the window is open (closed by the person: the run goes on unpaced).
+  void pace(double simulated_s);
+  /// Whether pace() holds the physics back (a pace speed, and the window open).
+  bool paced() const;
   void annotate(const std::string& key, const std::string& text);
   /// Blocks until the person closes the window (ex07: the design stays on screen).
   void wait_until_closed();
@@ -44,15 +53,17 @@ class ExerciseView {
 
  private:
   std::unique_ptr<RobotViewWindow> window_;
+  std::unique_ptr<RealTimePacer> pacer_;
   std::filesystem::path screenshot_;
   bool closed_{false};
 };
 
 /// The overlay line of a pose from a real bench.
-inline constexpr const char* kBenchPoseNote = "from encoder readings; base level, kept where it started, resting on the floor";
+inline constexpr const char* kBenchPoseNote = "from encoder readings; base placed by contact odometry (no slip)";
 
 /// A real bench: every bus cycle's joint angles pose the robot description (measured,
-/// and the commanded pose as a ghost) for the view, and are kept for the video.
+/// and the commanded pose as a ghost; the base placed by contact odometry,
+/// sim_robot/encoder_posed_robot.hpp) for the view, and are kept for the video.
 class BenchPoses final : public PoseSink {
  public:
   /// `view` may be null (no window); `keep_for_video`: keep every cycle's angles.
@@ -64,9 +75,12 @@ class BenchPoses final : public PoseSink {
   void annotate(const std::string& key, const std::string& text);
 
   std::size_t cycles() const { return samples_.size(); }
-  /// Replays the kept cycles into `video` (frames every 1/fps of bench time). Returns
-  /// the number of cycles given.
+  /// Replays the kept cycles into `video` (frames every 1/fps of bench time), the
+  /// odometry started again from the first. Returns the number of cycles given.
   std::size_t replay(ExerciseVideo& video);
+  /// How far the replayed robot's base moved along x by contact odometry [m] (0
+  /// before replay()).
+  double replayed_moved_m() const { return replayed_moved_m_; }
 
  private:
   struct Sample {
@@ -78,13 +92,13 @@ class BenchPoses final : public PoseSink {
     std::string key;
     std::string text;
   };
-  std::unique_ptr<RobotWorld> measured_;
-  std::unique_ptr<RobotWorld> commanded_;
+  RobotDescription robot_;
+  std::unique_ptr<EncoderPosedRobot> live_;  // the view's (null without a view)
   ExerciseView* view_;
   bool keep_;
   std::vector<Sample> samples_;
   std::vector<Note> notes_;
-  std::vector<double> angles_;
+  double replayed_moved_m_{};
 };
 
 }  // namespace dofbox

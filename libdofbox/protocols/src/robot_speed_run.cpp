@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "dofbox/analysis/contact_odometry.hpp"
+#include "dofbox/analysis/robot_odometry.hpp"
 #include "dofbox/base/sample_statistics.hpp"
 #include "dofbox/lab/gait_streaming.hpp"
 #include "dofbox/protocols/gait_control.hpp"
@@ -21,31 +21,6 @@ double robot_speed_target_m(const RobotSpeedProtocol& protocol, bool quick) {
 }
 
 namespace {
-
-// No-slip odometry from the robot's own kinematics: every module's box corners at the
-// joint angles read over the bus, in the walking plane of the root's zero-pose frame
-// (x towards the robot's front, z up), the centre of mass from each module's 70 mm up
-// its length (handout 3.2.1).
-class KinematicOdometry {
- public:
-  explicit KinematicOdometry(const RobotDescription& robot)
-      : robot_(robot), cg_height_m_(nominal_module_parameters().mechanics.centre_of_gravity_height_m) {}
-  double update(const std::vector<double>& q_rad) {
-    const std::vector<Eigen::Vector3d> corners = box_corners_at(robot_, q_rad);
-    points_.clear();
-    for (const Eigen::Vector3d& c : corners) points_.push_back({c.x(), c.z()});
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();
-    for (const Eigen::Isometry3d& f : module_frames_at(robot_, q_rad)) com += f * Eigen::Vector3d(0, 0, cg_height_m_);
-    com /= static_cast<double>(robot_.modules.size());
-    return odometry_.update(points_, {com.x(), com.z()}, 0.0);
-  }
-
- private:
-  const RobotDescription& robot_;
-  double cg_height_m_;
-  ContactOdometry odometry_;
-  std::vector<WalkPlanePoint> points_;
-};
 
 GaitCommand reverse(GaitCommand c) {
   return c == GaitCommand::forwards ? GaitCommand::backwards : GaitCommand::forwards;
@@ -95,7 +70,7 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
       streamer.run({command, T});  // blend-in, not counted
       const FloorPose start = floor_pose();
       const double t0 = clock.now_s();
-      KinematicOdometry odometry(ex.robot());
+      RobotOdometry odometry(ex.robot());  // no-slip, from the joint angles read
       std::vector<double> q(streamer.positions_rad());
       double odo_x = odometry.update(q);
       const double odo_x0 = odo_x;

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include "dofbox/sim_robot/overlay_lines.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 
 extern char** environ;
@@ -36,7 +37,7 @@ struct FrameRequest {
   std::vector<double> qpos;
   double time_s{};
   double moved_m{};
-  std::vector<std::pair<std::string, std::string>> lines;
+  OverlayLines lines;
   bool end{false};
 };
 
@@ -112,7 +113,7 @@ struct RobotVideo::Impl {
   bool started{false};
   std::int64_t frames{};
   double last_frame_s{-1.0};
-  std::vector<std::pair<std::string, std::string>> lines;
+  OverlayLines lines;
   bool finished{false};
   Result result;
 
@@ -243,10 +244,7 @@ struct RobotVideo::Impl {
         }
         std::string left = "time";
         std::string right = fmt::format("{:.2f} s", request.time_s);
-        for (const auto& [key, text] : request.lines) {
-          left += "\n" + key;
-          right += "\n" + (text.empty() ? std::string("-") : text);
-        }
+        request.lines.append_to(left, right);
         left += "\nmoved";
         right += fmt::format("\n{:+.0f} mm", request.moved_m * 1e3);
         if (!options.title.empty()) {
@@ -385,13 +383,7 @@ void RobotVideo::offer(const RobotWorld& world, double time_s) {
 
 void RobotVideo::annotate(const std::string& key, const std::string& text) {
   std::lock_guard lock(impl_->mutex);
-  for (auto& [k, t] : impl_->lines) {
-    if (k == key) {
-      t = text;
-      return;
-    }
-  }
-  impl_->lines.emplace_back(key, text);
+  impl_->lines.set(key, text);
 }
 
 RobotVideo::Result RobotVideo::finish(const std::filesystem::path& contact_sheet_png) {

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include "dofbox/sim_robot/overlay_lines.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 
 namespace dofbox {
@@ -44,6 +45,10 @@ std::string last_glfw_error() {
 // The ghost's colour: a pale translucent white over the module colours, so the
 // commanded pose reads as a shadow of what the robot is told.
 constexpr float kGhostRgba[4] = {0.92F, 0.94F, 1.0F, 0.35F};
+// Where the robot follows its commands the ghost's faces lie on the real pose's and the
+// depth test picks between them pixel by pixel (z-fighting: a flickering pattern). The
+// ghost is drawn this much larger all round, a translucent shell around the real box.
+constexpr float kGhostInflation_m = 0.002F;
 
 }  // namespace
 
@@ -62,7 +67,7 @@ struct RobotViewWindow::Impl {
     double time_s{};
   } latest;
   bool fresh{false};
-  std::vector<std::pair<std::string, std::string>> lines;
+  OverlayLines lines;
   std::int64_t offered{0};
   std::int64_t frames{0};
   WallClock::time_point first_frame{};
@@ -241,8 +246,14 @@ struct RobotViewWindow::Impl {
         const int before = scene.ngeom;
         mjv_addGeoms(m, ghost.get(), &option, nullptr, mjCAT_DYNAMIC, &scene);
         for (int g = before; g < scene.ngeom; ++g) {
-          std::copy(std::begin(kGhostRgba), std::end(kGhostRgba), scene.geoms[g].rgba);
-          scene.geoms[g].label[0] = '\0';
+          mjvGeom& geom = scene.geoms[g];
+          std::copy(std::begin(kGhostRgba), std::end(kGhostRgba), geom.rgba);
+          geom.label[0] = '\0';
+          // Primitive shapes carry their half sizes (a mesh's are a scale: left as is).
+          if (geom.type == mjGEOM_BOX || geom.type == mjGEOM_SPHERE || geom.type == mjGEOM_CAPSULE ||
+              geom.type == mjGEOM_CYLINDER || geom.type == mjGEOM_ELLIPSOID) {
+            for (float& half : geom.size) half += kGhostInflation_m;
+          }
         }
       }
       int width = 0;
@@ -255,10 +266,7 @@ struct RobotViewWindow::Impl {
       std::string right = fmt::format("{:.2f} s", pose.time_s);
       {
         std::lock_guard lock(mutex);
-        for (const auto& [key, text] : lines) {
-          left += "\n" + key;
-          right += "\n" + (text.empty() ? std::string("-") : text);
-        }
+        lines.append_to(left, right);
       }
       left += "\n ";
       right += "\nleft drag: orbit, wheel: zoom, R: reset, Q: close";
@@ -394,13 +402,7 @@ void RobotViewWindow::offer(const RobotWorld& world, double time_s, const RobotW
 
 void RobotViewWindow::annotate(const std::string& key, const std::string& text) {
   std::lock_guard lock(impl_->mutex);
-  for (auto& [k, t] : impl_->lines) {
-    if (k == key) {
-      t = text;
-      return;
-    }
-  }
-  impl_->lines.emplace_back(key, text);
+  impl_->lines.set(key, text);
 }
 
 bool RobotViewWindow::is_open() const {

@@ -28,6 +28,15 @@ struct WalkPlanePoint {
   double z_m{};
 };
 
+/// A rigid motion in the walking plane: turn by `angle_rad` (counter-clockwise, from +x
+/// towards +z), then move by (shift_x_m, lift_z_m).
+struct WalkPlanePlacement {
+  double angle_rad{};
+  double shift_x_m{};
+  double lift_z_m{};
+  WalkPlanePoint apply(const WalkPlanePoint& p) const;
+};
+
 class ContactOdometry {
  public:
   /// Feeds the shape: `points` in any frame of the body in which the walking plane is
@@ -41,13 +50,36 @@ class ContactOdometry {
   double x_m() const { return x_m_; }
   /// Indices of the stance points of the last update.
   const std::vector<std::size_t>& stance() const { return stance_; }
+  /// Where the last update put the shape: its points, so moved, rest on the support
+  /// edge with the support on z = 0 and the estimate's x (identity before the first).
+  const WalkPlanePlacement& placement() const { return placement_; }
+  /// The stance point the last update kept in place (the one whose x did not change).
+  std::size_t anchor() const { return anchor_; }
+
+  /// Where another shape of the same body (the same points, e.g. the pose it was
+  /// commanded to) would stand at this moment, without updating: on its own support edge
+  /// (the one nearest the last support, as update() chooses), the support on z = 0, and
+  /// along x so that the last update's anchor point keeps its x. Before the first update
+  /// its centre of mass is put at x = 0. Throws RangeError as update() does; a degenerate
+  /// shape gets placement().
+  WalkPlanePlacement place(const std::vector<WalkPlanePoint>& points, const WalkPlanePoint& com) const;
 
  private:
+  struct Support {
+    bool found{false};
+    double angle_rad{};    // turn that makes the support's outward normal point down
+    double floor_level{};  // the support's z once turned
+    double normal_x{}, normal_z{};
+  };
+  Support find_support(const std::vector<WalkPlanePoint>& points, const WalkPlanePoint& com) const;
+
   bool started_{false};
   double normal_x_{0.0}, normal_z_{-1.0};  // outward normal of the last support edge, body frame
   std::vector<std::size_t> stance_;
   std::vector<double> world_x_;        // every point's x at the last update
   double x_m_{};
+  WalkPlanePlacement placement_{};
+  std::size_t anchor_{0};
 };
 
 }  // namespace dofbox

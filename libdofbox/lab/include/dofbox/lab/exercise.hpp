@@ -9,7 +9,7 @@
 //   every program      --out --seed --yes --quick --version --help
 //   at a bench         --port --dialect --force  (module and robot exercises)
 //   one module         --address                 (module exercises)
-//   a robot            --robot --gait --no-video --view [--view-screenshot]
+//   a robot            --robot --gait --no-video --view [--view-screenshot --view-speed]
 //                                                (robot exercises, bench or not)
 // Exit codes: 0 done, 1 runtime failure (message on stderr), 2 bad command line,
 // 130 Ctrl-C.
@@ -64,6 +64,7 @@ struct ExerciseOptions {
   bool no_video{false};             // robot exercises: no video.mp4 / figures/frames.png
   bool view{false};                 // robot exercises: the live view window (issue 11)
   std::filesystem::path view_screenshot;  // the live view's last frame as PNG (implies view)
+  double view_speed{1.0};           // simulated robot with the view: x real time shown, 0 = unpaced
 };
 
 /// The command line of an exercise; add the exercise's own options to app().
@@ -109,7 +110,9 @@ class Exercise {
   bool has_bench() const { return bench_ != nullptr; }
   BenchConnection& bench();
   ModuleBus& bus() { return bench().bus(); }
-  Clock& clock() { return bench().clock(); }
+  /// The bench's clock; on the simulated robot with a paced live view, one whose waits
+  /// also step the robot's physics (lab/src/robot_wait_clock.hpp), same times.
+  Clock& clock();
   BenchOperator& bench_operator();
   /// Whether the results come from simulation (no --port).
   bool simulated() const { return options_.port.empty(); }
@@ -198,6 +201,7 @@ class Exercise {
   std::unique_ptr<ResultFolder> folder_;
   std::unique_ptr<ResultWriter> writer_;
   std::unique_ptr<ExerciseView> view_;    // after bench_, before video_ and bench_poses_
+  std::unique_ptr<Clock> wait_clock_;     // after bench_ (uses its clock and robot)
   std::unique_ptr<BenchPoses> bench_poses_;
   std::unique_ptr<ExerciseVideo> video_;  // after bench_ and view_: ends first
   ExerciseView* ensure_view();            // opens the view with --view; else nullptr
