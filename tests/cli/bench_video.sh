@@ -20,18 +20,18 @@ x_before=$(com_x)
 x_after=$(com_x)
 grep "^video:" "$tmp/run.log"
 # The base placed by contact odometry from the encoder readings against what MuJoCo's
-# robot behind the port walked (its centre of mass; after whole periods and a stop the
-# chain is straight, so base and centre of mass moved alike). ~19 mm per period, the
-# first period blended in. Tolerance 0.5 .. 1.5: the no-slip estimate leaves out the
-# feet's slip (ex10 over 27 periods: 0.97) and this run is short; a wrong sign, or the
-# base held in place (the old +0 mm), fails.
-odo_mm=$(sed -n 's/^video: the base placed by contact odometry moved \([-+0-9.]*\) mm along x/\1/p' "$tmp/run.log")
+# robot behind the port walked, centre of mass against centre of mass (the gait ends
+# bent, so the base moved by a different amount). ~19 mm per period, the first period
+# blended in. Tolerance 0.5 .. 1.5: the no-slip estimate leaves out the feet's slip
+# (ex10 over 27 periods: 0.97; the same gait in-process with its blend-in: 0.90-1.14)
+# and this run is short; a wrong sign, or the base held in place (the old +0 mm), fails.
+odo_mm=$(sed -n 's/^video: the base placed by contact odometry moved .* (centre of mass \([-+0-9.]*\) mm)$/\1/p' "$tmp/run.log")
 [ -n "$odo_mm" ] || fail "no 'the base placed by contact odometry moved' line"
 "$PY" - "$x_before" "$x_after" "$odo_mm" <<'PY'
 import sys
 walked_mm = (float(sys.argv[2]) - float(sys.argv[1])) * 1e3
 odo_mm = float(sys.argv[3])
-print(f"MuJoCo's robot behind the port walked {walked_mm:+.1f} mm; the encoder-posed base {odo_mm:+.1f} mm "
+print(f"MuJoCo's robot behind the port: centre of mass {walked_mm:+.1f} mm; encoder-posed {odo_mm:+.1f} mm "
       f"(ratio {odo_mm / walked_mm:.2f})")
 assert walked_mm > 20, walked_mm
 assert 0.5 < odo_mm / walked_mm < 1.5, (odo_mm, walked_mm)

@@ -241,8 +241,8 @@ void Exercise::finish_video() noexcept {
       fmt::print(out_, "video: rendering {} bus cycles of encoder readings\n", bench_poses_->cycles());
       out_.flush();
       bench_poses_->replay(*video_);
-      fmt::print(out_, "video: the base placed by contact odometry moved {:+.1f} mm along x\n",
-                 bench_poses_->replayed_moved_m() * 1e3);
+      fmt::print(out_, "video: the base placed by contact odometry moved {:+.1f} mm along x (centre of mass {:+.1f} mm)\n",
+                 bench_poses_->replayed_moved_m() * 1e3, bench_poses_->replayed_centre_of_mass_moved_m() * 1e3);
     } catch (const std::exception& e) {
       std::cerr << "video: " << e.what() << "\n";
     }

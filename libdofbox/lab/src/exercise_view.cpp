@@ -113,6 +113,7 @@ std::size_t BenchPoses::replay(ExerciseVideo& video) {
     video.offer(robot.pose(samples_[i].measured_rad), samples_[i].time_s);
   }
   replayed_moved_m_ = robot.moved_m();
+  replayed_com_moved_m_ = robot.centre_of_mass_moved_m();
   return samples_.size();
 }
 

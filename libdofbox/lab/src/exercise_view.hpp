@@ -78,9 +78,10 @@ class BenchPoses final : public PoseSink {
   /// Replays the kept cycles into `video` (frames every 1/fps of bench time), the
   /// odometry started again from the first. Returns the number of cycles given.
   std::size_t replay(ExerciseVideo& video);
-  /// How far the replayed robot's base moved along x by contact odometry [m] (0
-  /// before replay()).
+  /// How far the replayed robot's base and its centre of mass moved along x by contact
+  /// odometry [m] (0 before replay()).
   double replayed_moved_m() const { return replayed_moved_m_; }
+  double replayed_centre_of_mass_moved_m() const { return replayed_com_moved_m_; }
 
  private:
   struct Sample {
@@ -99,6 +100,7 @@ class BenchPoses final : public PoseSink {
   std::vector<Sample> samples_;
   std::vector<Note> notes_;
   double replayed_moved_m_{};
+  double replayed_com_moved_m_{};
 };
 
 }  // namespace dofbox

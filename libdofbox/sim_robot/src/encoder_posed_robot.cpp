@@ -60,6 +60,7 @@ const RobotWorld& EncoderPosedRobot::pose(std::span<const double> measured_rad) 
   if (!posed_) {
     posed_ = true;
     start_x_m_ = measured_->base_position_m().x();
+    start_com_x_m_ = measured_->centre_of_mass_m().x();
   }
   return *measured_;
 }
@@ -77,5 +78,9 @@ const RobotWorld& EncoderPosedRobot::pose_commanded(std::span<const double> comm
 }
 
 double EncoderPosedRobot::moved_m() const { return posed_ ? measured_->base_position_m().x() - start_x_m_ : 0.0; }
+
+double EncoderPosedRobot::centre_of_mass_moved_m() const {
+  return posed_ ? measured_->centre_of_mass_m().x() - start_com_x_m_ : 0.0;
+}
 
 }  // namespace dofbox

@@ -40,6 +40,9 @@ class EncoderPosedRobot {
   /// How far the base (the root module's frame) has moved along x since the first
   /// pose [m]: what the video's "moved" shows.
   double moved_m() const;
+  /// How far the centre of mass has moved along x since the first pose [m] (differs
+  /// from moved_m() by the change of shape: a chain that ends bent).
+  double centre_of_mass_moved_m() const;
 
  private:
   std::unique_ptr<RobotWorld> measured_;
@@ -48,6 +51,7 @@ class EncoderPosedRobot {
   std::vector<double> angles_;
   bool posed_{false};
   double start_x_m_{};
+  double start_com_x_m_{};
 };
 
 }  // namespace dofbox
