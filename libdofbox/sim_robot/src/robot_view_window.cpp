@@ -298,10 +298,20 @@ struct RobotViewWindow::Impl {
       ++frames;
     };
 
+    // Waits until the next frame is due (one period after the last one began), not a
+    // whole period after it ended: waiting a full period after each draw made the rate
+    // 1 / (period + drawing time), 18 frames/s instead of 30 under llvmpipe. With no new
+    // pose to draw it looks again soon, for one may come at any moment.
+    constexpr double kLookAgain_s = 0.005;
+    double wait_s = std::chrono::duration<double>(period).count();
     while (!stop.load() && glfwWindowShouldClose(window) == GLFW_FALSE) {
-      glfwWaitEventsTimeout(std::chrono::duration<double>(period).count());
+      glfwWaitEventsTimeout(std::max(wait_s, 1e-4));
       const auto now = WallClock::now();
-      if (now - last_draw < period) continue;
+      if (now - last_draw < period) {
+        wait_s = std::chrono::duration<double>(last_draw + period - now).count();
+        continue;
+      }
+      wait_s = kLookAgain_s;
       bool got = false;
       {
         std::lock_guard lock(mutex);
