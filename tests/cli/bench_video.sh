@@ -54,7 +54,10 @@ rows = list(csv.DictReader(open(run + "/data.csv")))
 tkey = next(k for k in rows[0] if k.startswith("time"))
 span = float(rows[-1][tkey]) - float(rows[0][tkey])
 print(f"video {frames} frames = {frames / 30:.2f} s; run's logged bench time {span:.2f} s")
-assert frames / 30 >= span - 0.2 and frames / 30 < span + 3.0, (frames / 30, span)
+# A stall of the bus longer than a frame (a loaded machine: dofbox-sim computing physics
+# before it answers) is not filled with repeated frames (RobotVideo goes on from the
+# present), so a loaded run may lose a few: 6.27 s of video for 6.48 s under ctest -j2.
+assert frames / 30 >= 0.9 * span - 0.2 and frames / 30 < span + 3.0, (frames / 30, span)
 assert json.load(open(run + "/summary.json"))["parameters"]["video"] == "video.mp4"
 img = mpimg.imread(run + "/figures/frames.png")[:, :, :3]
 assert img.shape[1] > 1000 and img.std() > 0.05, (img.shape, img.std())

@@ -112,8 +112,9 @@ print(f"ex09 forward:1: {simulated:.2f} s simulated in {wall:.2f} s of wall time
       f"frames drawn: {paced} paced, {unpaced} unpaced")
 assert wall >= simulated, ("the paced run went faster than real time", wall, simulated)
 # The window draws at most 30 frames/s; llvmpipe under Xvfb on a loaded 2-core machine
-# managed 13-22. At least 5 per simulated second shows the walk.
-assert paced >= 5 * simulated, ("too few frames of a paced run", paced, simulated)
+# managed 13-22, 2.5 under ctest -j2 beside other builds. At least 3 per simulated second
+# shows the walk (unpaced: one or two frames in all).
+assert paced >= 3 * simulated, ("too few frames of a paced run", paced, simulated)
 assert paced > unpaced, (paced, unpaced)
 PY
 

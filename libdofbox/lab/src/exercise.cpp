@@ -136,7 +136,13 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
     video_ = open_exercise_video(name_, options_.no_video, out_);
     if (RobotBench* rb = simulated_robot()) {
       video_->attach(*rb, view_.get());
-      if (view_ && view_->paced()) wait_clock_ = std::make_unique<RobotWaitClock>(bench_->clock(), *rb);
+      if (view_ && view_->paced()) {
+        wait_clock_ = std::make_unique<RobotWaitClock>(bench_->clock(), *rb);
+        // The window's first frame, waited for here, where no bus transaction waits.
+        const std::int64_t drawn = view_->frames_drawn();
+        rb->with_world([&](RobotWorld& w, std::vector<ModuleJointDrive*>&) { view_->offer(w, bench_->clock().now_s()); });
+        view_->wait_until_drawn(drawn, 10.0);
+      }
     } else if ((view_ && view_->is_open()) || video_->recording()) {
       // A real bench: the poses come from the bus cycles (pose_sink()).
       bench_poses_ = std::make_unique<BenchPoses>(robot(), view_.get(), video_->recording());

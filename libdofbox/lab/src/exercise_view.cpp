@@ -1,6 +1,8 @@
 #include "exercise_view.hpp"
 
+#include <chrono>
 #include <iostream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -47,6 +49,17 @@ void ExerciseView::pace(double simulated_s) {
 }
 
 bool ExerciseView::paced() const { return pacer_ && is_open(); }
+
+std::int64_t ExerciseView::frames_drawn() const { return window_ ? window_->frames_drawn() : 0; }
+
+bool ExerciseView::wait_until_drawn(std::int64_t frames, double max_wait_s) const {
+  if (!window_) return false;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_wait_s);
+  while (window_->is_open() && window_->frames_drawn() <= frames && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return window_->frames_drawn() > frames;
+}
 
 void ExerciseView::annotate(const std::string& key, const std::string& text) {
   if (window_) window_->annotate(key, text);

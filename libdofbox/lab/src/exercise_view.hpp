@@ -45,6 +45,13 @@ class ExerciseView {
   void pace(double simulated_s);
   /// Whether pace() holds the physics back (a pace speed, and the window open).
   bool paced() const;
+  /// Frames the window has drawn (0 without a window).
+  std::int64_t frames_drawn() const;
+  /// Waits, at most `max_wait_s`, until the window has drawn more than `frames` frames
+  /// (or closed). The first frame of a model builds its GL context, which on a software
+  /// rasteriser under load takes seconds: a paced run waits for it rather than play its
+  /// first seconds to a window that draws nothing. Returns whether it drew.
+  bool wait_until_drawn(std::int64_t frames, double max_wait_s) const;
   void annotate(const std::string& key, const std::string& text);
   /// Blocks until the person closes the window (ex07: the design stays on screen).
   void wait_until_closed();
