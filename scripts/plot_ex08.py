@@ -27,6 +27,8 @@ def main():
     results = run.summary.get("results", {})
     period = params["period_s"]
     rating = params.get("torque_rating_Nm", 1.0)
+    # The limit a gait must keep: the rating less the required margin (data/module.toml).
+    limit = (1.0 - params.get("required_torque_margin", 0.0)) * rating
 
     def result(name):
         return results[name]["value"] if name in results else float("nan")
@@ -56,6 +58,9 @@ def main():
                      label="planned (inverse dynamics)")
             axt.axhline(rating, color="r", ls=":", lw=1)
             axt.axhline(-rating, color="r", ls=":", lw=1)
+            if limit < rating:
+                axt.axhline(limit, color="darkorange", ls="--", lw=0.8)
+                axt.axhline(-limit, color="darkorange", ls="--", lw=0.8)
             if peak_dir == direction and peak_joint == i + 1:
                 axt.plot([result("max_shaft_torque_time")], [0.0], "rv", ms=6)
                 axt.text(result("max_shaft_torque_time"), 0.1 * rating,
@@ -71,7 +76,7 @@ def main():
                 axt.legend(fontsize=7, ncol=2, loc="upper right")
                 axt.set_title(
                     f"joint torque: measured shaft (solid) and needed by the plan (dashed); rating +/-{rating:g} N m "
-                    f"dotted red; correlation {result('torque_correlation'):.2f}, rms difference "
+                    f"dotted red, limit +/-{limit:.2f} N m (rating less the margin) dashed orange; correlation {result('torque_correlation'):.2f}, rms difference "
                     f"{result('rms_torque_difference'):.3f} N m, peak {result('max_shaft_torque'):.2f} N m",
                     fontsize=8)
         ax.grid(True, alpha=0.3)

@@ -48,6 +48,7 @@ JointTrajectoryCheck good_run() {
   c.range_rad = M_PI / 2;
   c.speed_limit_rad_per_s = 3.2;
   c.torque_rating_Nm = 1.0;
+  c.required_torque_margin = 0.15;  // data/module.toml: the limit is 0.85 N m
   c.max_shaft = {0.7, 2, "m3", 0, 1.2};
   c.max_planned = {-0.6, 3, "m4", 1, 0.4};
   c.rms_shaft_torque_Nm = 0.25;
@@ -100,6 +101,11 @@ TEST(JointTrajectoryCheck, QuickRunOfTheShippedGaitReportsEveryExceedanceByTheMa
   if (over) {
     EXPECT_FALSE(c.torques_ok);
   }
+  // The verdict holds both maxima to the rating less the margin of data/module.toml.
+  EXPECT_DOUBLE_EQ(c.required_torque_margin, nominal_module_parameters().mechanics.torque_margin);
+  EXPECT_NEAR(c.torque_limit_Nm(), (1 - c.required_torque_margin) * c.torque_rating_Nm, 1e-15);
+  EXPECT_EQ(c.torques_ok, std::abs(c.max_shaft.torque_Nm) <= c.torque_limit_Nm() &&
+                              std::abs(c.max_planned.torque_Nm) <= c.torque_limit_Nm());
   // The independent inverse dynamics of the plan agrees with the measured torque.
   EXPECT_TRUE(c.torques_agree) << printed;
   EXPECT_GT(c.torque_correlation, 0.7);
@@ -108,6 +114,7 @@ TEST(JointTrajectoryCheck, QuickRunOfTheShippedGaitReportsEveryExceedanceByTheMa
   EXPECT_EQ(s["status"], all ? "ok" : "suspect") << s.dump(1);
   EXPECT_EQ(s["results"]["max_shaft_torque"]["value"].get<double>(), std::abs(c.max_shaft.torque_Nm));
   EXPECT_EQ(s["results"]["torque_exceedances"]["value"].get<double>(), static_cast<double>(c.exceedances.size()));
+  EXPECT_EQ(s["results"]["torque_limit"]["value"].get<double>(), c.torque_limit_Nm());
 }
 
 TEST(JointTrajectoryCheck, AGaitBeyondTheRatingFailsAndNamesTheJointAndTime) {
@@ -153,6 +160,9 @@ TEST(JointTrajectoryCheck, EachPlausibilityCheckTripsOnAConstructedBadRun) {
     c.exceedances.push_back({"m3", 0, 1.2, 1.21, -1.3});
   }, "max_shaft_torque");
   trip([](JointTrajectoryCheck& c) { c.max_planned.torque_Nm = 1.05; }, "max_planned_torque");
+  // Within the rating but inside the required margin: the gait is not within its limit.
+  trip([](JointTrajectoryCheck& c) { c.max_shaft.torque_Nm = 0.9; }, "max_shaft_torque");
+  trip([](JointTrajectoryCheck& c) { c.max_planned.torque_Nm = -0.86; }, "max_planned_torque");
   trip([](JointTrajectoryCheck& c) { c.torque_correlation = 0.2; }, "planned_vs_measured_torque");
   trip([](JointTrajectoryCheck& c) { c.rms_torque_difference_Nm = 0.5; }, "planned_vs_measured_torque");
   trip([](JointTrajectoryCheck& c) { c.torque_correlation = NAN; }, "planned_vs_measured_torque");

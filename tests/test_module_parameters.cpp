@@ -53,6 +53,7 @@ TEST(ModuleParameters, ShippedFileCarriesTheHandoutNumbers) {
   EXPECT_DOUBLE_EQ(p.reducer.ratio, 192.0);
   EXPECT_DOUBLE_EQ(p.mechanics.mass_kg, 0.180);
   EXPECT_DOUBLE_EQ(p.mechanics.max_torque_Nm, 1.0);
+  EXPECT_DOUBLE_EQ(p.mechanics.torque_margin, 0.15);
   EXPECT_NEAR(p.mechanics.range_rad, std::numbers::pi / 2, 1e-12);
   EXPECT_EQ(p.bridge.pwm_min, -128);
   EXPECT_EQ(p.bridge.pwm_max, 127);

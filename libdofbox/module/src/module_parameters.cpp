@@ -80,6 +80,7 @@ ModuleParameters load_module_parameters(const std::filesystem::path& path) {
   p.mechanics.mass_kg = mech.number("mass_kg", 0.01, 10.0);
   p.mechanics.male_connector_mass_kg = mech.number("male_connector_mass_kg", 0.0, 1.0);
   p.mechanics.max_torque_Nm = mech.number("max_torque_Nm", 0.01, 100.0);
+  p.mechanics.torque_margin = mech.number("torque_margin", 0.0, 0.9);
   p.mechanics.height_m = mech.number("height_m", 0.01, 1.0);
   p.mechanics.width_m = mech.number("width_m", 0.01, 1.0);
   p.mechanics.centre_of_gravity_height_m = mech.number("centre_of_gravity_height_m", 0.0, 1.0);

@@ -103,16 +103,18 @@ void check_joint_trajectory(JointTrajectoryCheck& c, Plausibility& p) {
                          "largest planned joint angle (module range, handout 3.2.1)");
   c.speeds_ok = p.within("max_command_speed", c.planned.max_speed_rad_per_s, 0.0, c.speed_limit_rad_per_s, "rad/s",
                          "largest planned joint speed (no-load output speed U / (k_M r))");
-  const bool shaft_ok = std::isfinite(c.max_shaft.torque_Nm) && std::abs(c.max_shaft.torque_Nm) <= c.torque_rating_Nm;
+  const double limit = c.torque_limit_Nm();
+  const bool shaft_ok = std::isfinite(c.max_shaft.torque_Nm) && std::abs(c.max_shaft.torque_Nm) <= limit;
   p.check("max_shaft_torque", shaft_ok,
-          fmt::format("measured shaft torque peaks at {}; rating {:.2f} N m (handout 3.2.1); {} interval(s) beyond it, "
-                      "{:.2f} % of samples",
-                      describe(c.max_shaft), c.torque_rating_Nm, c.exceedances.size(), 100 * c.over_rating_fraction));
-  const bool planned_ok =
-      std::isfinite(c.max_planned.torque_Nm) && std::abs(c.max_planned.torque_Nm) <= c.torque_rating_Nm;
+          fmt::format("measured shaft torque peaks at {}; limit {:.2f} N m = rating {:.2f} N m (handout 3.2.1) less "
+                      "the {:.0f} % margin (data/module.toml); {} interval(s) beyond the rating, {:.2f} % of samples",
+                      describe(c.max_shaft), limit, c.torque_rating_Nm, 100 * c.required_torque_margin,
+                      c.exceedances.size(), 100 * c.over_rating_fraction));
+  const bool planned_ok = std::isfinite(c.max_planned.torque_Nm) && std::abs(c.max_planned.torque_Nm) <= limit;
   p.check("max_planned_torque", planned_ok,
-          fmt::format("the planned trajectory needs (inverse dynamics) up to {}; rating {:.2f} N m",
-                      describe(c.max_planned), c.torque_rating_Nm));
+          fmt::format("the planned trajectory needs (inverse dynamics) up to {}; limit {:.2f} N m (rating {:.2f} N m "
+                      "less the {:.0f} % margin)",
+                      describe(c.max_planned), limit, c.torque_rating_Nm, 100 * c.required_torque_margin));
   c.torques_ok = shaft_ok && planned_ok;
   const double relative = c.rms_shaft_torque_Nm > 0 ? c.rms_torque_difference_Nm / c.rms_shaft_torque_Nm : INFINITY;
   c.torques_agree = std::isfinite(c.torque_correlation) && c.torque_correlation >= kMinTorqueCorrelation &&
@@ -135,6 +137,7 @@ JointTrajectoryCheck run_joint_trajectory_check(Exercise& ex) {
   check.speed_limit_rad_per_s =
       module.bridge.supply_voltage_V / module.motor.torque_constant_Nm_per_A / module.reducer.ratio;
   check.torque_rating_Nm = module.mechanics.max_torque_Nm;
+  check.required_torque_margin = module.mechanics.torque_margin;
   check.pwm_limit = kFullPwmLimit;  // as the robot programs run (GaitStreamingOptions)
   const double periods = ex.quick() ? 1.0 : 3.0;
   const double blend_s = gait.period_s;
@@ -157,6 +160,7 @@ JointTrajectoryCheck run_joint_trajectory_check(Exercise& ex) {
       columns, ParameterSet{{"gait", gait.name}, {"period_s", gait.period_s}, {"range_rad", check.range_rad},
                             {"max_speed_rad_per_s", check.speed_limit_rad_per_s},
                             {"torque_rating_Nm", check.torque_rating_Nm},
+                            {"required_torque_margin", check.required_torque_margin},
                             {"pwm_limit", static_cast<double>(check.pwm_limit)},
                             {"interpolation",
                              std::string(gait.interpolation == GaitInterpolation::cubic ? "cubic" : "linear")}});
@@ -240,8 +244,10 @@ JointTrajectoryCheck run_joint_trajectory_check(Exercise& ex) {
   }
   check_joint_trajectory(check, results.plausibility());
 
-  fmt::print(out, "measured shaft torque: peak {} (rating {:.2f} N m, margin {:+.0f} %)\n", describe(check.max_shaft),
-             check.torque_rating_Nm, 100 * (1 - std::abs(check.max_shaft.torque_Nm) / check.torque_rating_Nm));
+  fmt::print(out, "measured shaft torque: peak {} (rating {:.2f} N m, margin {:+.0f} %, required {:.0f} %: limit {:.2f} N m)\n",
+             describe(check.max_shaft), check.torque_rating_Nm,
+             100 * (1 - std::abs(check.max_shaft.torque_Nm) / check.torque_rating_Nm), 100 * check.required_torque_margin,
+             check.torque_limit_Nm());
   fmt::print(out, "planned torque (inverse dynamics of the plan): peak {} (margin {:+.0f} %)\n",
              describe(check.max_planned),
              100 * (1 - std::abs(check.max_planned.torque_Nm) / check.torque_rating_Nm));
@@ -274,6 +280,8 @@ JointTrajectoryCheck run_joint_trajectory_check(Exercise& ex) {
   results.set_result("max_planned_torque_direction", static_cast<double>(check.max_planned.direction), "");
   results.set_result("max_planned_torque_time", check.max_planned.time_s, "s");
   results.set_result("torque_margin", 1 - std::abs(check.max_shaft.torque_Nm) / check.torque_rating_Nm, "");
+  results.set_result("required_torque_margin", check.required_torque_margin, "");
+  results.set_result("torque_limit", check.torque_limit_Nm(), "Nm");
   results.set_result("torque_exceedances", static_cast<double>(check.exceedances.size()), "");
   results.set_result("over_rating_fraction", check.over_rating_fraction, "");
   results.set_result("torque_correlation", check.torque_correlation, "");

@@ -65,6 +65,7 @@ struct MechanicalParameters {       // handout 3.2.1
   double mass_kg{};
   double male_connector_mass_kg{};
   double max_torque_Nm{};
+  double torque_margin{};           // fraction of max_torque_Nm a gait must stay below it (ex08)
   double height_m{};
   double width_m{};
   double centre_of_gravity_height_m{};

@@ -6,7 +6,8 @@
 //   * angles within +/- 90 deg (handout 3.2.1);
 //   * commanded joint speeds below the no-load output speed U_supply / (k_M r);
 //   * torques within the module's rating (data/module.toml mechanics.max_torque_Nm,
-//     handout 3.2.1 "~1 Nm"), by their MAXIMUM, not a percentile: the measured shaft
+//     handout 3.2.1 "~1 Nm") less the margin a gait must keep (mechanics.torque_margin:
+//     the limit is (1 - margin) x rating), by their MAXIMUM, not a percentile: the measured shaft
 //     torque of every module drive, evaluated at every physics step, and the torque the
 //     planned trajectory needs (below). Every exceedance of the measured torque is
 //     reported (joint, direction, start and end time, peak); the joints run with
@@ -69,6 +70,7 @@ struct JointTrajectoryCheck {
   double range_rad{};
   double speed_limit_rad_per_s{};
   double torque_rating_Nm{};
+  double required_torque_margin{};  ///< fraction of the rating a gait must stay below it
   std::int64_t pwm_limit{};
   TorquePeak max_shaft;     ///< measured, every physics step
   TorquePeak max_planned;   ///< inverse dynamics of the plan, every tick
@@ -82,7 +84,9 @@ struct JointTrajectoryCheck {
   double displacement_backwards_m{};
   bool angles_ok{false};
   bool speeds_ok{false};
-  bool torques_ok{false};   ///< both maxima within the rating
+  bool torques_ok{false};   ///< both maxima within the rating less the required margin
+  /// The largest torque a gait may reach: (1 - required_torque_margin) x torque_rating_Nm.
+  double torque_limit_Nm() const { return (1.0 - required_torque_margin) * torque_rating_Nm; }
   bool torques_agree{false};
 };
 
