@@ -76,7 +76,7 @@ def main():
                 axt.legend(fontsize=7, ncol=2, loc="upper right")
                 axt.set_title(
                     f"joint torque: measured shaft (solid) and needed by the plan (dashed); rating +/-{rating:g} N m "
-                    f"dotted red, limit +/-{limit:.2f} N m (rating less the margin) dashed orange; correlation {result('torque_correlation'):.2f}, rms difference "
+                    f"dotted red, limit +/-{limit:.2f} N m (less the margin) dashed orange;\ncorrelation {result('torque_correlation'):.2f}, rms difference "
                     f"{result('rms_torque_difference'):.3f} N m, peak {result('max_shaft_torque'):.2f} N m",
                     fontsize=8)
         ax.grid(True, alpha=0.3)
