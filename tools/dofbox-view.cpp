@@ -123,7 +123,7 @@ void show_bench(RobotViewWindow& window, const RobotDescription& robot, const Vi
   for (std::uint8_t a : joints) reads.push_back({a, setpoint});
   EncoderPosedRobot posed(robot);  // the base by contact odometry, as the exercises' view and video
   window.annotate("robot", fmt::format("{} at {}", robot.name, o.port));
-  window.annotate("pose", "from encoder readings; base placed by contact odometry (no slip)");
+  window.annotate("pose", kEncoderPoseNote);
   window.annotate("ghost", "the position setpoints");
   std::vector<double> angles(joints.size());
   std::vector<double> targets(joints.size());

@@ -118,6 +118,19 @@ assert paced >= 3 * simulated, ("too few frames of a paced run", paced, simulate
 assert paced > unpaced, (paced, unpaced)
 PY
 
+# Slow motion (0.25 x): the physics of every bus transaction is held 4 x its wire time
+# while the exercise waits for the reply; no transaction may time out (a retry would
+# move the simulated clock and change data.csv).
+RUNS="--quick --yes --no-video --run forward:0.25"
+# shellcheck disable=SC2086
+xvfb-run -a -s "-screen 0 1280x1024x24" "$BIN/ex09_gait_control" $RUNS --view --view-speed 0.25 \
+  --out "$tmp/slow" > "$tmp/ex09s.txt" 2>&1 || { cat "$tmp/ex09s.txt"; fail "ex09 --view --view-speed 0.25"; }
+grep "^view:" "$tmp/ex09s.txt"
+# shellcheck disable=SC2086
+"$BIN/ex09_gait_control" $RUNS --out "$tmp/slow_without" > "$tmp/ex09sp.txt" 2>&1 \
+  || { cat "$tmp/ex09sp.txt"; fail "ex09 --run forward:0.25 without --view"; }
+same_results "$tmp/slow/ex09_gait_control" "$tmp/slow_without/ex09_gait_control" "ex09, view at 0.25x"
+
 # ex07: the design in its zero pose (--yes: the window does not wait for Q).
 xvfb-run -a -s "-screen 0 1280x1024x24" "$BIN/ex07_robot_design" --quick --yes --view \
   --view-screenshot "$tmp/ex07.png" --out "$tmp/with" > "$tmp/ex07.txt" 2>&1 \

@@ -91,10 +91,10 @@ BenchPoses::BenchPoses(const RobotDescription& robot, ExerciseView* view, bool k
     : robot_(robot), view_(view), keep_(keep_for_video) {
   if (view_ != nullptr) {
     live_ = std::make_unique<EncoderPosedRobot>(robot_);
-    view_->annotate("pose", kBenchPoseNote);
+    view_->annotate("pose", kEncoderPoseNote);
     view_->annotate("ghost", "the commanded pose");
   }
-  notes_.push_back({0, "pose", kBenchPoseNote});
+  notes_.push_back({0, "pose", kEncoderPoseNote});
 }
 
 BenchPoses::~BenchPoses() = default;

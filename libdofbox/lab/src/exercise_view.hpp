@@ -65,9 +65,6 @@ class ExerciseView {
   bool closed_{false};
 };
 
-/// The overlay line of a pose from a real bench.
-inline constexpr const char* kBenchPoseNote = "from encoder readings; base placed by contact odometry (no slip)";
-
 /// A real bench: every bus cycle's joint angles pose the robot description (measured,
 /// and the commanded pose as a ghost; the base placed by contact odometry,
 /// sim_robot/encoder_posed_robot.hpp) for the view, and are kept for the video.

@@ -22,6 +22,9 @@ namespace dofbox {
 class RobotWorld;
 class RobotOdometry;
 
+/// The overlay line "pose" of a robot posed so (the live view, the bench video, dofbox-view).
+inline constexpr const char* kEncoderPoseNote = "from encoder readings; base placed by contact odometry (no slip)";
+
 class EncoderPosedRobot {
  public:
   /// Two worlds of `robot` (measured and commanded). Throws as RobotWorld does.

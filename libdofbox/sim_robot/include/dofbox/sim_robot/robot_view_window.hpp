@@ -19,7 +19,10 @@
 // program goes on: is_open() turns false and offers are ignored).
 //
 // A ghost: offer() may also give a second pose (the commanded one at a real bench),
-// drawn translucent over the first (the measured one).
+// drawn translucent over the first (the measured one), 2 mm larger all round so that
+// where the two coincide their faces do not fight for the same pixels (z-fighting).
+//
+// Drawing: at most max_frames_per_s, a frame due one period after the last one began.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
