@@ -59,8 +59,9 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
     app_.add_option("--view-screenshot", options_.view_screenshot,
                     "write the live view's last frame to this PNG when the run ends (implies --view)")
         ->check(non_empty("a file"));
-    // Slower than 0.05 x would hold a bus transaction's physics (a few ms of wire time)
-    // for longer than the simulated bench's reply timeout allows for comfort.
+    // Bounded below: each bus transaction's reply waits for the physics of its own wire
+    // time / speed (a 6-module batch: ~8 ms, so 0.16 s at 0.05 x), which must stay far
+    // from the simulated bench's 5 s reply timeout.
     app_.add_option("--view-speed", options_.view_speed,
                     "with --view on the simulated robot: simulated seconds shown per wall second "
                     "(1 = real time; 0 = as fast as it computes), 0 or 0.05 .. 100")
