@@ -48,9 +48,10 @@ PROG = "regenerate.sh"
 # rescaled by the run's own times as exercises finish.
 # They also order the launches (the longest chain first), so the robot runs, which
 # take longest since the Coulomb contacts and the straight gait, start at once.
-# Measured: scripts/bench_lab.sh, 2026-12-16 (ex08 after the inverse-dynamics fix).
-ESTIMATE_S = {"01": 1.8, "02": 0.2, "03": 1.8, "04": 0.5, "05": 0.2, "06": 0.2, "07": 5.0, "08": 2.0,
-              "09": 1.7, "10": 14.0, "11": 15.0}
+# Measured: scripts/bench_lab.sh, 2026-12-16 17:41 (ex10's back and forth walked back
+# from the forwards run).
+ESTIMATE_S = {"01": 1.8, "02": 0.2, "03": 1.8, "04": 0.5, "05": 0.2, "06": 0.2, "07": 4.5, "08": 2.0,
+              "09": 1.8, "10": 12.5, "11": 14.0}
 # The results chain of the handout: exercise -> the exercises whose results it reads
 # (or may read) from the same kit folder.
 DEPENDS = {"04": ["01"], "05": ["01", "04"], "06": ["05"]}
