@@ -19,7 +19,8 @@ packages=(
   # headless EGL (llvmpipe), PNG files, H.264 by ffmpeg (ffprobe checks it in the tests)
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev ffmpeg
   # the live view (dofbox-view, --view): a GLFW window; its CI test runs it under Xvfb
-  libglfw3-dev xvfb xauth
+  # and plays mouse and keys at it with xdotool
+  libglfw3-dev xvfb xauth xdotool
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (libFuzzer + sanitizers come with clang's runtime)

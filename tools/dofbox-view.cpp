@@ -201,6 +201,9 @@ int main(int argc, char** argv) {
     const std::int64_t drawn = window.frames_drawn();
     fmt::print("view: {} frames drawn ({:.1f} frames/s) of {} poses offered\n", drawn,
                span > 0.0 ? static_cast<double>(drawn - 1) / span : 0.0, window.poses_offered());
+    const ViewCamera camera = window.camera();
+    fmt::print("camera: azimuth {:.1f} deg, elevation {:.1f} deg, distance {:.3f} m\n", camera.azimuth_deg,
+               camera.elevation_deg, camera.distance_m);
     if (!o.screenshot.empty()) fmt::print("screenshot: {}\n", o.screenshot);
     return kExitDone;
   } catch (const Interrupted&) {

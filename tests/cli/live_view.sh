@@ -9,8 +9,8 @@
 # the window draws many frames of it (unpaced, a quick run shows a frame or two). With no
 # display ex09 --view prints one line and goes on. No xvfb-run here is a failure, not a
 # skip: scripts/install-deps.sh installs it.
-# Not tested: the mouse and the R key (GLFW has no call to inject input events, and
-# sending X events from the test would need a tool such as xdotool, not installed).
+# The mouse and the R key: xdotool plays real X input events at dofbox-view's window
+# (tests/cli/view_input.bash); dofbox-view prints the camera it ended with.
 set -euo pipefail
 source "$(dirname "$0")/sim_helpers.bash" "$1" "$2"
 PY=$("$SRC/scripts/python_with_matplotlib.sh")
@@ -165,6 +165,27 @@ wall, frames = float(sys.argv[3]) - float(sys.argv[2]), int(sys.argv[4])
 print(f"ex10 --quick: >= {simulated:.1f} s simulated in {wall:.1f} s of wall time at 20x; {frames} frames drawn")
 assert wall >= simulated / 20, ("faster than 20x real time", wall, simulated)
 assert frames >= 2 * simulated / 20 * 5, ("too few frames", frames)
+PY
+
+# Mouse and keys: a drag to the right turns the view (azimuth down from 120 deg), the
+# wheel zooms in (distance down), R frames the robot again (azimuth 120, elevation -25,
+# the distance of the framing).
+command -v xdotool >/dev/null || fail "xdotool is not installed (scripts/install-deps.sh installs it)"
+for mode in drag reset; do
+  xvfb-run -a -s "-screen 0 1280x1024x24" bash "$SRC/tests/cli/view_input.bash" "$BIN" "$ROBOT" "$GAIT" "$mode"     "$tmp/input_$mode.txt" || { cat "$tmp/input_$mode.txt"; fail "dofbox-view with mouse and keys ($mode)"; }
+  grep "^camera:" "$tmp/input_$mode.txt" || fail "dofbox-view ($mode) printed no camera line"
+done
+"$PY" - "$tmp/input_drag.txt" "$tmp/input_reset.txt" <<'PY'
+import re, sys
+def camera(path):
+    m = re.search(r"^camera: azimuth (\S+) deg, elevation (\S+) deg, distance (\S+) m", open(path).read(), re.M)
+    assert m, path
+    return [float(v) for v in m.groups()]
+drag, reset = camera(sys.argv[1]), camera(sys.argv[2])
+print(f"after a drag and the wheel: {drag}; and then R: {reset}")
+assert drag[0] < 120.0 - 10.0, ("the drag did not turn the view", drag)
+assert drag[2] < 0.9 * reset[2], ("the wheel did not zoom in", drag, reset)
+assert reset[0] == 120.0 and reset[1] == -25.0, ("R did not reset the camera", reset)
 PY
 
 # No display: one line, the exercise goes on and writes its results.

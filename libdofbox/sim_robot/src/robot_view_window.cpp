@@ -71,6 +71,7 @@ struct RobotViewWindow::Impl {
   OverlayLines lines;
   std::int64_t offered{0};
   std::int64_t frames{0};
+  ViewCamera drawn_camera{};  // the camera of the last frame drawn (under mutex)
   WallClock::time_point first_frame{};
   WallClock::time_point last_frame{};
   std::string gl_renderer;
@@ -298,6 +299,7 @@ struct RobotViewWindow::Impl {
       if (frames == 0) first_frame = now;
       last_frame = now;
       ++frames;
+      drawn_camera = {camera.azimuth_deg, camera.elevation_deg, camera.distance_m};
     };
 
     // Waits until the next frame is due (one period after the last one began), not a
@@ -437,6 +439,11 @@ void RobotViewWindow::close() {
     impl_->problem.clear();
     throw Error("view: " + p);
   }
+}
+
+ViewCamera RobotViewWindow::camera() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->drawn_camera;
 }
 
 std::int64_t RobotViewWindow::frames_drawn() const {

@@ -54,6 +54,13 @@ struct ViewOptions {
   std::int64_t screenshot_after_frames{30};
 };
 
+/// The live view's camera: orbit angles and distance from the point it looks at.
+struct ViewCamera {
+  double azimuth_deg{0.0};
+  double elevation_deg{0.0};
+  double distance_m{0.0};
+};
+
 class RobotViewWindow {
  public:
   /// Opens the window on its own thread and waits until it is shown. Throws
@@ -85,6 +92,8 @@ class RobotViewWindow {
   std::int64_t poses_offered() const;
   /// Wall time from the first to the last frame drawn [s] (0 before two frames).
   double drawing_span_s() const;
+  /// The camera of the last frame drawn: where the mouse (drag, wheel) and R left it.
+  ViewCamera camera() const;
   /// The GL renderer string of the window's context.
   std::string gl_renderer() const;
 

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Run inside an X server by cli.live_view (xvfb-run): opens dofbox-view on the simulated
+# robot for 6 s and plays the mouse and keys at it with xdotool (real X input events
+# through XTEST, as a person's): a left drag 360 px to the right, three wheel-ups, and
+# with MODE "reset" then R. dofbox-view prints its final camera (azimuth, elevation,
+# distance) on its last lines, which the caller checks.
+#
+#   view_input.bash BIN ROBOT GAIT MODE(drag|reset) OUT
+set -euo pipefail
+bin=$1 robot=$2 gait=$3 mode=$4 out=$5
+"$bin/dofbox-view" --robot "$robot" --gait "$gait" --seconds 6 > "$out" 2>&1 &
+view=$!
+window=""
+for _ in $(seq 100); do
+  window=$(xdotool search --name "^dofbox-view" 2>/dev/null | head -1 || true)
+  [ -n "$window" ] && break
+  sleep 0.1
+done
+[ -n "$window" ] || { kill "$view" 2>/dev/null; echo "view_input: no dofbox-view window appeared" >&2; exit 1; }
+sleep 1.5  # the first frames (GL context on llvmpipe)
+# One step at a time: events sent in one burst were coalesced (part of the drag lost).
+xdotool mousemove --window "$window" 300 270; sleep 0.2
+xdotool mousedown 1; sleep 0.2
+xdotool mousemove --window "$window" 480 285; sleep 0.2
+xdotool mousemove --window "$window" 660 300; sleep 0.2
+xdotool mouseup 1; sleep 0.2
+for _ in 1 2 3; do xdotool click 4; sleep 0.1; done
+if [ "$mode" = reset ]; then
+  sleep 0.3
+  xdotool windowfocus --sync "$window" 2>/dev/null || true
+  xdotool key r
+fi
+wait "$view"
