@@ -37,7 +37,9 @@ packages=(
 )
 
 # One dpkg-query for all of them (one call per package cost ~1 s of every lab.sh run).
-installed=" $(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null |
+# It exits 1 when dpkg has never heard of one of them (a package new to this machine):
+# expected, not an error; under pipefail it would end this script silently.
+installed=" $( (dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null || true) |
   awk '$NF == "installed" && $(NF-1) == "ok" {sub(/:.*/, "", $1); printf "%s ", $1}')"
 missing=()
 for p in "${packages[@]}"; do
