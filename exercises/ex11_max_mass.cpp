@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
       .add_option("--payload-friction", protocol.payload_friction, "sliding friction of the payload (simulation)")
       ->check(in_range(0.05, 2.0));
   return run_exercise(cli, argc, argv, [&](Exercise& exercise) {
-    MaxMassProtocol p = MaxMassProtocol::handout(exercise.quick());
+    MaxMassProtocol p = MaxMassProtocol::handout(exercise.quick(), exercise.gait().period_s);
     p.min_speed_m_s = protocol.min_speed_m_s;
     p.payload_friction = protocol.payload_friction;
     run_max_mass_sweep(exercise, p);

@@ -109,22 +109,23 @@ TEST(GaitStreamer, WalksTheSimulatedRobotForwardsThenBackOverTheBus) {
   EXPECT_EQ(cycles_seen, reports[0].cycles);
   EXPECT_EQ(streamer.cycles(), cycles_seen);
   EXPECT_GT(reports[0].cycle_rate_Hz, 50.0);
-  EXPECT_NEAR(reports[0].end_s - reports[0].start_s, 6.0, 0.05);
-  EXPECT_NEAR(streamer.gait_time_s(), 6.0, 0.05);
+  const double three_periods_s = 3 * r.gait.period_s;  // "forward:3" counts periods
+  EXPECT_NEAR(reports[0].end_s - reports[0].start_s, three_periods_s, 0.05);
+  EXPECT_NEAR(streamer.gait_time_s(), three_periods_s, 0.05);
   EXPECT_LT(max_tracking, 0.35) << "the joints do not follow the streamed setpoints";
   // What the firmware holds is what the last cycle wrote.
   const RegisterInfo* sp = r.bench.bus().map().find("position_setpoint");
   const auto held = r.firmware_setpoints();
   for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(held[j], sp->from_si(streamer.setpoints_rad()[j]));
   const double x1 = r.true_x();
-  EXPECT_GT(x1 - x0, 0.02) << "three periods forwards (~19 mm each, issue 10)";
+  EXPECT_GT(x1 - x0, 0.08) << "three periods forwards (~78 mm each after the blend-in one, issue 10)";
 
   // Stop: nothing written, the setpoints held; then backwards brings it back.
   streamer.run({GaitCommand::stop, 0.5});
   EXPECT_EQ(r.firmware_setpoints(), held);
-  EXPECT_NEAR(streamer.gait_time_s(), 6.0, 0.05) << "the gait's clock stands still while stopped";
+  EXPECT_NEAR(streamer.gait_time_s(), three_periods_s, 0.05) << "the gait's clock stands still while stopped";
   streamer.run({GaitCommand::backwards, 3 * r.gait.period_s});
-  EXPECT_LT(r.true_x() - x1, -0.02) << "three periods backwards";
+  EXPECT_LT(r.true_x() - x1, -0.08) << "three periods backwards";
 }
 
 TEST(GaitStreamer, TheCallbackEndsARunAndPacingHoldsTheCycleRate) {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dofbox/base/errors.hpp"
 #include "dofbox/module/module_load.hpp"
 #include "dofbox/results/summary_json.hpp"
 #include "results_test_support.hpp"
@@ -74,15 +75,19 @@ TEST(MaxMassSweep, BoundsArePredictedFromTheRobotsData) {
   EXPECT_LT(w.torque_mass_kg, w.traction_mass_kg);
 }
 
-TEST(MaxMassSweep, JointTravelOfTheShippedGaitIsItsAmplitudeFourTimesPerJoint) {
+TEST(MaxMassSweep, JointTravelOfTheShippedGaitIsTwiceItsSwingPerJoint) {
   const RobotDescription robot = load_robot_description(robot_file("inchworm"));
   const Gait gait = load_gait(gait_file("inchworm_wave"), robot);
-  // Each joint of the travelling wave swings once per period between -A and +A: 4 A.
+  // Each joint of the travelling wave swings once per period from its trough to its
+  // crest and back: 2 (max - min).
   double expected = 0;
   for (std::size_t j = 0; j < robot.modules.size(); ++j) {
-    double amplitude = 0;
-    for (const GaitKeyframe& k : gait.keyframes) amplitude = std::max(amplitude, std::abs(k.angles_rad[j]));
-    expected += 4 * amplitude;
+    double lo = 0, hi = 0;
+    for (const GaitKeyframe& k : gait.keyframes) {
+      lo = std::min(lo, k.angles_rad[j]);
+      hi = std::max(hi, k.angles_rad[j]);
+    }
+    expected += 2 * (hi - lo);
   }
   EXPECT_NEAR(gait_joint_travel_rad(gait), expected, 0.03 * expected);
 }
@@ -169,6 +174,19 @@ TEST(MaxMassSweep, EverythingMovedHasNoResolution) {
   EXPECT_TRUE(std::isnan(r.resolution_kg));
 }
 
+// The measured periods cover a duration, whatever the gait's period (a 9 s dog walk
+// must not push for 45 s, a 2 s wave not for 4 s only).
+TEST(MaxMassSweep, HandoutProtocolCoversTenSecondsOfWholePeriods) {
+  EXPECT_EQ(MaxMassProtocol::handout(false, 2.0).periods, 5);
+  EXPECT_EQ(MaxMassProtocol::handout(true, 2.0).periods, 3);
+  EXPECT_EQ(MaxMassProtocol::handout(false, 4.31).periods, 3);
+  EXPECT_EQ(MaxMassProtocol::handout(true, 4.31).periods, 2);
+  EXPECT_EQ(MaxMassProtocol::handout(false, 9.0).periods, 2);
+  EXPECT_EQ(MaxMassProtocol::handout(true, 12.0).periods, 1);
+  EXPECT_THROW(MaxMassProtocol::handout(false, 0.0), RangeError);
+  EXPECT_THROW(MaxMassProtocol::handout(false, NAN), RangeError);
+}
+
 // The real thing, quick: a light payload is pushed steadily, a heavy one is not, a
 // bracket of bisections; the sweep is monotone and the maximum within its binding bound
 // plus the resolution (issue 10).
@@ -176,7 +194,7 @@ TEST(MaxMassSweep, SimulatedSweepIsMonotoneAndWithinItsBindingBound) {
   test::TempDir dir("ex11");
   auto o = test::open_exercise("ex11_max_mass", ExerciseBench::robot,
                                {"--quick", "--yes", "--out", dir.path().string()});
-  MaxMassProtocol p = MaxMassProtocol::handout(true);
+  MaxMassProtocol p = MaxMassProtocol::handout(true, o->exercise->gait().period_s);
   p.sweep_kg = {0.3, 3.0};
   p.bisections = 3;
   const MaxMassResult r = run_max_mass_sweep(*o->exercise, p);

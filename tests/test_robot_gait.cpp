@@ -45,8 +45,8 @@ m6 = 0.0
 TEST_F(RobotGait, ShippedWaveLoads) {
   const Gait g = load_gait(gait_file("inchworm_wave"), inchworm_);
   EXPECT_EQ(g.robot, "inchworm");
-  EXPECT_EQ(g.keyframes.size(), 12u);
-  EXPECT_DOUBLE_EQ(g.period_s, 2.0);
+  EXPECT_EQ(g.keyframes.size(), 72u);
+  EXPECT_DOUBLE_EQ(g.period_s, 4.31);
   EXPECT_EQ(g.interpolation, GaitInterpolation::cubic);
   // The cubic passes through the keyframes and is periodic.
   for (const GaitKeyframe& k : g.keyframes) {
@@ -56,14 +56,21 @@ TEST_F(RobotGait, ShippedWaveLoads) {
   const auto a0 = g.angles_rad(0.3);
   const auto a1 = g.angles_rad(0.3 + 3 * g.period_s);
   for (std::size_t j = 0; j < a0.size(); ++j) EXPECT_NEAR(a0[j], a1[j], 1e-9);
-  // Close to the sine it samples (50 deg, lag 1/3 period per joint: issue 10's straight wave).
-  for (double t = 0.0; t < 2.0; t += 0.05) {
+  // Straight (issue 10): modules k and k + 3 (opposite lanes) carry the same wave; every
+  // joint swings between the crest 80 + 8 deg and the trough -80 + 8 deg of
+  // scripts/make_gaits.py's f(u) = 80 sin(2 pi u) - 8 cos(4 pi u).
+  double crest = -1, trough = 1;
+  for (double t = 0.0; t < g.period_s; t += 0.01) {
     const auto a = g.angles_rad(t);
-    for (std::size_t j = 0; j < a.size(); ++j) {
-      const double sine = 50 * deg * std::sin(2 * std::numbers::pi * (t / 2.0 - static_cast<double>(j) / 3.0));
-      EXPECT_NEAR(a[j], sine, 1.0 * deg) << t << " " << j;
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_NEAR(a[j], a[j + 3], 1e-12) << t << " " << j;
+    for (double q : a) {
+      crest = std::max(crest, q);
+      trough = std::min(trough, q);
     }
   }
+  EXPECT_NEAR(crest, 88 * deg, 0.5 * deg);
+  EXPECT_NEAR(trough, -72 * deg, 0.5 * deg);
+  EXPECT_LT(crest, 90 * deg) << "inside the module's range (handout 3.2.1)";
 }
 
 TEST_F(RobotGait, LinearInterpolationAndReversal) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "dofbox/base/errors.hpp"
 #include "dofbox/lab/gait_streaming.hpp"
 #include "dofbox/module/module_load.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
@@ -13,9 +14,15 @@
 
 namespace dofbox {
 
-MaxMassProtocol MaxMassProtocol::handout(bool quick) {
+MaxMassProtocol MaxMassProtocol::handout(bool quick, double period_s) {
+  if (!(std::isfinite(period_s) && period_s > 0.0)) {
+    throw RangeError(fmt::format("MaxMassProtocol::handout: gait period {} s must be > 0", period_s));
+  }
   MaxMassProtocol p;
-  p.periods = quick ? 3 : 5;
+  // Whole periods covering at least 10 s of pushing (quick: 6 s), whatever the gait's
+  // period: 5 / 3 periods of a 2 s gait, 3 / 2 of the 4.31 s inchworm wave.
+  const double measured_s = quick ? 6.0 : 10.0;
+  p.periods = std::max(1, static_cast<int>(std::ceil(measured_s / period_s - 1e-9)));
   p.sweep_kg = quick ? std::vector<double>{0.2, 0.5, 1.0, 2.0, 3.0}
                      : std::vector<double>{0.2, 0.4, 0.6, 0.8, 1.0, 1.3, 1.6, 2.0, 2.5, 3.0};
   p.bisections = quick ? 3 : 5;

@@ -12,7 +12,7 @@
 // |PWM| the position law may apply, data/registers.toml); pwm_limit_for_output_torque()
 // gives the one that bounds the stall torque by the rating. It bounds the voltage, so
 // it also caps the joint speed at pwm_limit / 128 of the no-load speed (1.0 rad/s at the
-// 31 it gives for the shipped module, against the 2.7 rad/s of the shipped gait): the
+// 31 it gives for the shipped module, against the 2.8 rad/s of the shipped gait): the
 // robot programs do not use it yet (issue 10; the alternative is a current limit).
 //
 // At rest the gearhead holds more than it drives: the motor's torque reaches the

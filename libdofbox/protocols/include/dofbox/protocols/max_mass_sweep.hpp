@@ -6,7 +6,7 @@
 //
 // Criterion (issue 10): a payload counts as MOVED when it is pushed steadily: its mean
 // speed over the whole gait periods after the blend-in one is at least min_speed_m_s
-// (default 5 mm/s, 10 mm per 2 s period: about a seventh of the free walking speed).
+// (default 5 mm/s: about a quarter of the inchworm's free walking speed, 18 mm/s).
 // With contacts that obey Coulomb (robot_mjcf.hpp) a payload either slides with the
 // robot or stays; creep no longer counts. Masses are tried in order until one is not
 // moved, then bisected between the last moved and the first not moved; the resolution
@@ -47,8 +47,10 @@ struct MaxMassProtocol {
   std::vector<double> sweep_kg;    ///< masses tried in order until one is not moved
   int bisections{5};
 
-  /// The handout run: 5 periods, 10 masses 0.2 .. 3 kg, 5 bisections; quick: 3, 5, 3.
-  static MaxMassProtocol handout(bool quick);
+  /// The handout run for a gait of period_s: whole periods covering >= 10 s, 10 masses
+  /// 0.2 .. 3 kg, 5 bisections; quick: >= 6 s, 5 masses, 3. Throws RangeError for a
+  /// period that is not positive.
+  static MaxMassProtocol handout(bool quick, double period_s);
 };
 
 struct MassTrial {
