@@ -109,10 +109,12 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
     // Back and forth is the forwards run walked back: the same number of periods
     // reversed from where it ended (run 2 in the log), as a student walks a robot out
     // and back. A walk of its own from the start would repeat the forwards run's
-    // ~27 periods exactly (the simulation is deterministic): a quarter of the
+    // periods exactly (the simulation is deterministic): a quarter of the
     // exercise's physics for no new measurement (issue 13, the lab's time).
+    // The repetitions are the run's first periods; two more extend the distance chart past
+    // them (the 4.31 s wave's 12 periods walk ~94 cm, beyond the 50 cm the speed needs).
     std::vector<double> per_period;
-    const Walk f = walk(0, GaitCommand::forwards, repetitions + (ex.quick() ? 4 : 10), 2, &per_period);
+    const Walk f = walk(0, GaitCommand::forwards, repetitions + 2, 2, &per_period);
     rep.assign(per_period.begin(), per_period.begin() + std::min<std::size_t>(per_period.size(), repetitions));
     double c = 0.0;
     for (std::size_t i = 0; i < static_cast<std::size_t>(f.periods); ++i) r.distance_measured_m.push_back(c += per_period[i]);
