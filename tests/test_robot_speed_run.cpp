@@ -34,8 +34,8 @@ TEST(RobotSpeedRun, SimulatedRobotWalksBothWaysOverTheBus) {
   ASSERT_EQ(r.repetition_distances_m.size(), 10u);
   EXPECT_DOUBLE_EQ(r.step_mean_m, sample_mean(r.repetition_distances_m));
   EXPECT_DOUBLE_EQ(r.step_sd_m, sample_standard_deviation(r.repetition_distances_m));
-  // The straight wave (issue 10) crawls ~19 mm per 2 s period.
-  EXPECT_GT(r.step_mean_m, 0.01) << "one period forwards moves the robot";
+  // The straight, torque-rated wave (issue 10) crawls ~78 mm per 4.31 s period.
+  EXPECT_GT(r.step_mean_m, 0.04) << "one period forwards moves the robot";
   EXPECT_GT(r.forward_speed_m_per_s, 0.005);
   EXPECT_LT(r.backward_speed_m_per_s, -0.005);
   EXPECT_GE(std::abs(r.backward_distance_m), 0.2);
