@@ -18,12 +18,13 @@ for _ in $(seq 100); do
 done
 [ -n "$window" ] || { kill "$view" 2>/dev/null; echo "view_input: no dofbox-view window appeared" >&2; exit 1; }
 sleep 1.5  # the first frames (GL context on llvmpipe)
-# One step at a time: events sent in one burst were coalesced (part of the drag lost).
-xdotool mousemove --window "$window" 300 270; sleep 0.2
-xdotool mousedown 1; sleep 0.2
-xdotool mousemove --window "$window" 480 285; sleep 0.2
-xdotool mousemove --window "$window" 660 300; sleep 0.2
-xdotool mouseup 1; sleep 0.2
+# The drag in one burst: press, two motions and the release reach the window in one
+# glfwPollEvents, as when a slow frame (a loaded machine) holds them back. The window
+# must follow the events' own positions (robot_view_window.cpp: before, it anchored the
+# drag where the pointer already was and the burst turned the view by 0 deg).
+xdotool mousemove --window "$window" 300 270 mousedown 1 mousemove --window "$window" 480 285 \
+  mousemove --window "$window" 660 300 mouseup 1
+sleep 0.2
 for _ in 1 2 3; do xdotool click 4; sleep 0.1; done
 if [ "$mode" = reset ]; then
   sleep 0.3

@@ -91,6 +91,11 @@ struct RobotViewWindow::Impl {
     bool framed{false};  // false: frame the robot at the next pose (start, R)
   } camera;
   bool dragging{false};
+  // The cursor as the events say it was, in their order. Not glfwGetCursorPos: on X11
+  // that asks the server where the pointer is NOW, so when a slow frame leaves a press,
+  // the drag's motions and the release to one glfwPollEvents, a drag anchored there
+  // cancels itself out (seen under load: a 360 px drag turned the view by 0 deg).
+  bool cursor_seen{false};
   double drag_x{};
   double drag_y{};
   bool camera_changed{false};
@@ -117,11 +122,20 @@ struct RobotViewWindow::Impl {
       auto* self = static_cast<Impl*>(glfwGetWindowUserPointer(w));
       if (button != GLFW_MOUSE_BUTTON_LEFT) return;
       self->dragging = action == GLFW_PRESS;
-      glfwGetCursorPos(w, &self->drag_x, &self->drag_y);
+      if (!self->cursor_seen) {  // no motion seen yet: the best there is
+        glfwGetCursorPos(w, &self->drag_x, &self->drag_y);
+        self->cursor_seen = true;
+      }
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
       auto* self = static_cast<Impl*>(glfwGetWindowUserPointer(w));
-      if (!self->dragging) return;
+      const bool anchored = self->cursor_seen;
+      self->cursor_seen = true;
+      if (!self->dragging || !anchored) {
+        self->drag_x = x;
+        self->drag_y = y;
+        return;
+      }
       // A drag across the window's width turns the view half a turn.
       int width = 1;
       int height = 1;
