@@ -11,6 +11,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -93,6 +94,17 @@ void PtyDeviceHost::serve() {
   constexpr long long kSpinMarginNs = 20'000;
   constexpr long long kMaxLatenessNs = 200'000;
 
+  // FIONREAD on a slave fd of our own counts the bytes the client has not yet read.
+  auto wait_while_slave_unread = [&](std::chrono::milliseconds limit) {
+    const int slave = ::open(pty_.slave_path().c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+    if (slave < 0) return;
+    const auto give_up = WallTime::now() + limit;
+    int unread = 0;
+    while (::ioctl(slave, FIONREAD, &unread) == 0 && unread > 0 && WallTime::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ::close(slave);
+  };
   auto close_line = [&] {
     pty_.close_master();
     hung_up_ = true;
@@ -123,8 +135,13 @@ void PtyDeviceHost::serve() {
       hang_up_fault = device_.hang_up_requested();
     }
     if (hang_up_fault && pending.empty() && out.empty()) {
-      // Give the client a moment to read the last reply before the line drops.
+      // Give the client a moment to read the last reply before the line drops (the fault
+      // is "answered, then hung up": closing the master discards what the slave has not
+      // read). 2 ms lets the tty layer move the reply into the slave's queue; then wait
+      // while the client has not read it (descheduled on a loaded machine: the 2 ms alone
+      // lost the reply about once in a full -j2 suite at load 5), at most 1 s.
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      wait_while_slave_unread(std::chrono::seconds(1));
       close_line();
       break;
     }
