@@ -3,12 +3,11 @@ from their formulas (issue 10: every joint within the module's torque rating les
 margin, data/module.toml). Each file's header comment says what the formula is, why, and
 what was measured on it; this script is the one place the keyframes come from.
 
-  python3 scripts/make_gaits.py            rewrite both files in data/gaits/
-  python3 scripts/make_gaits.py --check    exit 1 (naming the file) if a shipped file
-                                           differs from what this script writes
-  python3 scripts/make_gaits.py --out DIR  write into DIR instead
-
-Needs numpy (scripts/install-deps.sh installs python3-numpy).
+  PY="$(scripts/python_with_matplotlib.sh)"   # an interpreter with numpy
+  "$PY" scripts/make_gaits.py            rewrite both files in data/gaits/
+  "$PY" scripts/make_gaits.py --check    exit 1 (naming the file) if a shipped file
+                                         differs from what this script writes
+  "$PY" scripts/make_gaits.py --out DIR  write into DIR instead
 """
 import argparse
 import difflib
