@@ -36,7 +36,12 @@ build="${DOFBOX_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 # part of ctest, so the sanitized build leaves them out.
 generator=()  # Ninja for a new folder, as build.sh does
 if [ ! -e "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+# -Og -g1, not RelWithDebInfo's -O2 -g: instrumented code generation is the sanitized
+# run's main cost, and -Og compiles the test sources 3x faster than -O2 -g with the
+# sanitizers (53 s against 161 s for ten of them) while keeping every check; line tables
+# (-g1) are all a sanitizer's stack trace needs.
 cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-Og -g1 -DNDEBUG" \
   -DDOFBOX_SANITIZE=address,undefined -DDOFBOX_BUILD_BENCH=OFF >/dev/null
 DOFBOX_BUILD_DIR="$build" "$root/scripts/build.sh"
 
