@@ -20,7 +20,7 @@ using ::testing::HasSubstr;
 
 TEST(GaitControl, PlanWalksForwardsThenBackAndRecordsEachSegment) {
   test::TempDir dir("ex09");
-  auto o = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--yes", "--out", dir.path().string()});
+  auto o = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--yes", "--no-video", "--out", dir.path().string()});
   std::istringstream keys;
   const GaitControlRun forward = run_gait_control(*o->exercise, "forward:2", keys);
   EXPECT_GT(forward.displacement_m, 0.01);  // the straight wave crawls ~19 mm per period (issue 10)
@@ -39,7 +39,7 @@ TEST(GaitControl, PlanWalksForwardsThenBackAndRecordsEachSegment) {
 
 TEST(GaitControl, KeysRunOnePeriodEachAndDefaultDemonstrationWithYes) {
   test::TempDir dir("ex09k");
-  auto o = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--out", dir.path().string()});
+  auto o = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--no-video", "--out", dir.path().string()});
   std::istringstream keys("f\nf\ns\nx\nq\nf\n");
   const GaitControlRun run = run_gait_control(*o->exercise, "", keys);
   ASSERT_EQ(run.segments.size(), 3u) << "f, f, s; unknown keys ignored, nothing after q";
@@ -47,7 +47,7 @@ TEST(GaitControl, KeysRunOnePeriodEachAndDefaultDemonstrationWithYes) {
   EXPECT_GT(run.displacement_m, 0.01);
 
   test::TempDir dir2("ex09y");
-  auto y = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--yes", "--out", dir2.path().string()});
+  auto y = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--yes", "--no-video", "--out", dir2.path().string()});
   std::istringstream none;
   const GaitControlRun demo = run_gait_control(*y->exercise, "", none);
   EXPECT_EQ(demo.segments.size(), 3u);
@@ -56,7 +56,7 @@ TEST(GaitControl, KeysRunOnePeriodEachAndDefaultDemonstrationWithYes) {
 
 TEST(GaitControl, BadPlanIsRefusedBeforeResultsOpen) {
   test::TempDir dir("ex09b");
-  auto o = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--yes", "--out", dir.path().string()});
+  auto o = test::open_exercise("ex09_gait_control", ExerciseBench::robot, {"--yes", "--no-video", "--out", dir.path().string()});
   std::istringstream keys;
   EXPECT_THROW(run_gait_control(*o->exercise, "forward:1,sideways:1", keys), Error);
   EXPECT_FALSE(o->exercise->has_results());

@@ -81,7 +81,7 @@ TEST(JointTrajectoryCheck, PlannedLimitsOfAWaveMatchTheHandFormula) {
 TEST(JointTrajectoryCheck, QuickRunOfTheShippedGaitReportsEveryExceedanceByTheMaximum) {
   test::TempDir dir("ex08");
   auto o = test::open_exercise("ex08_joint_trajectory", ExerciseBench::robot_model,
-                               {"--quick", "--yes", "--out", dir.path().string()});
+                               {"--quick", "--yes", "--no-video", "--out", dir.path().string()});
   const JointTrajectoryCheck c = run_joint_trajectory_check(*o->exercise);
   const std::string printed = o->out.str();
   EXPECT_TRUE(c.angles_ok);
@@ -122,7 +122,7 @@ TEST(JointTrajectoryCheck, AGaitBeyondTheRatingFailsAndNamesTheJointAndTime) {
   const std::filesystem::path gait = dir.path() / "strong_wave.toml";
   std::ofstream(gait) << wave_gait_toml("strong_wave", 60.0, 1.6);
   auto o = test::open_exercise("ex08_joint_trajectory", ExerciseBench::robot_model,
-                               {"--quick", "--yes", "--gait", gait.string(), "--out", (dir.path() / "out").string()});
+                               {"--quick", "--yes", "--no-video", "--gait", gait.string(), "--out", (dir.path() / "out").string()});
   const JointTrajectoryCheck c = run_joint_trajectory_check(*o->exercise);
   EXPECT_FALSE(c.torques_ok) << o->out.str();
   EXPECT_GT(std::abs(c.max_planned.torque_Nm), c.torque_rating_Nm) << "the plan itself needs more than the rating";

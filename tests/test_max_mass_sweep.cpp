@@ -193,7 +193,7 @@ TEST(MaxMassSweep, HandoutProtocolCoversTenSecondsOfWholePeriods) {
 TEST(MaxMassSweep, SimulatedSweepIsMonotoneAndWithinItsBindingBound) {
   test::TempDir dir("ex11");
   auto o = test::open_exercise("ex11_max_mass", ExerciseBench::robot,
-                               {"--quick", "--yes", "--out", dir.path().string()});
+                               {"--quick", "--yes", "--no-video", "--out", dir.path().string()});
   MaxMassProtocol p = MaxMassProtocol::handout(true, o->exercise->gait().period_s);
   p.sweep_kg = {0.3, 3.0};
   p.bisections = 3;

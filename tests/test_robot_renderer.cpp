@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "dofbox/base/install_paths.hpp"
 #include "dofbox/module/module_parameters.hpp"
@@ -124,4 +125,29 @@ TEST(RobotVideo, MissingEncoderIsRenderUnavailable) {
   VideoOptions options;
   options.ffmpeg = "dofbox-no-such-ffmpeg";
   EXPECT_THROW(RobotVideo(std::filesystem::temp_directory_path() / "x.mp4", options), RenderUnavailable);
+}
+
+TEST(RobotRenderer, RenderIntoReusesTheImageAndDrawsWhatRenderDraws) {
+  // A video renders thousands of frames into one image: no allocation per frame, and the
+  // same pixels as a fresh render of the same pose and camera.
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  std::unique_ptr<mjModel, ModelDeleter> model(load_mjcf_model(robot_mjcf(inchworm(), module())));
+  RenderOptions options;
+  options.width = 320;
+  options.height = 180;
+  RobotRenderer renderer(*model, options);
+  const CameraView iso = renderer.photo_camera(PhotoView::iso);
+  const CameraView top = renderer.photo_camera(PhotoView::top);
+  RgbImage frame;
+  renderer.render_into(frame, iso, "time", "1.00 s");
+  ASSERT_EQ(frame.rgb.size(), 320u * 180u * 3u);
+  const std::uint8_t* storage = frame.rgb.data();
+  renderer.render_into(frame, top);
+  EXPECT_EQ(frame.rgb.data(), storage) << "the second frame reused the first one's storage";
+  EXPECT_EQ(frame.rgb, renderer.render(top).rgb);
+  renderer.render_into(frame, iso, "time", "1.00 s");
+  EXPECT_EQ(frame.rgb, renderer.render(iso, "time", "1.00 s").rgb);
+  EXPECT_NE(frame.rgb, renderer.render(top).rgb);
 }

@@ -29,7 +29,7 @@ TEST(RobotSpeedRun, TargetDistanceIsAtLeastHalfAMetreOrAtMostTwentyCentimetresQu
 TEST(RobotSpeedRun, SimulatedRobotWalksBothWaysOverTheBus) {
   test::TempDir dir("ex10");
   auto o = test::open_exercise("ex10_robot_speed", ExerciseBench::robot,
-                               {"--quick", "--yes", "--out", dir.path().string()});
+                               {"--quick", "--yes", "--no-video", "--out", dir.path().string()});
   const RobotSpeedResult r = run_robot_speed(*o->exercise, RobotSpeedProtocol{});
   ASSERT_EQ(r.repetition_distances_m.size(), 10u);
   EXPECT_DOUBLE_EQ(r.step_mean_m, sample_mean(r.repetition_distances_m));
@@ -59,9 +59,11 @@ TEST(RobotSpeedRun, TheDogWalksHalfAMetreForwardsAndBackwards) {
   // in the commanded direction. Its heading and repeatability are reported, not asserted
   // (seed 1 turns it by ~6 deg over the 1 m forward run, which the heading check flags;
   // with the Coulomb contacts of issue 10 item 3 it turned more and its steps varied).
+  // --no-video: the walk is the subject (the video has its own tests); rendering its ~6600
+  // frames took 135 of the test's 147 s, 12 s without.
   test::TempDir dir("ex10dog");
   auto o = test::open_exercise("ex10_robot_speed", ExerciseBench::robot,
-                               {"--yes", "--robot", robot_file("dog").string(), "--gait",
+                               {"--yes", "--no-video", "--robot", robot_file("dog").string(), "--gait",
                                 gait_file("dog_walk").string(), "--out", dir.path().string()});
   const RobotSpeedResult r = run_robot_speed(*o->exercise, RobotSpeedProtocol{});
   EXPECT_GE(r.forward_distance_m, 0.5);

@@ -33,6 +33,7 @@ if ls "$P/bin" | grep -q -E '^(dofbox_tests|bench_)'; then echo "tests/benchmark
 cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$BUILD/CMakeCache.txt"; }
 CONFIG=(-DCMAKE_PREFIX_PATH="$P" -DCMAKE_CXX_COMPILER="$(cache_value CMAKE_CXX_COMPILER)")
 CONFIG+=(-DCMAKE_BUILD_TYPE="$(cache_value CMAKE_BUILD_TYPE)")
+CONFIG+=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(cache_value CMAKE_CXX_FLAGS_RELWITHDEBINFO)")
 if SAN=$(cache_value DOFBOX_SANITIZE) && [ -n "$SAN" ]; then CONFIG+=(-DCMAKE_CXX_FLAGS="-fsanitize=$SAN"); fi
 cmake -S "$SRC/examples/student_gait" -B "$TMP/build" "${CONFIG[@]}" > "$TMP/configure.txt"
 cmake --build "$TMP/build" -j2 > "$TMP/build.txt" || { cat "$TMP/build.txt"; exit 1; }

@@ -220,6 +220,9 @@ struct RobotRenderer::Gl {
   mjrContext context_mj;
   bool scene_made{false};
   bool context_made{false};
+  // OpenGL's rows (bottom row first), kept from frame to frame: a video's thousands of
+  // frames then allocate nothing per frame.
+  std::vector<std::uint8_t> pixels_bottom_up;
 };
 
 RobotRenderer::RobotRenderer(const mjModel& model, const RenderOptions& options)
@@ -353,6 +356,13 @@ CameraView RobotRenderer::photo_camera(PhotoView view) const {
 
 RgbImage RobotRenderer::render(const CameraView& camera, const std::string& overlay_left,
                                const std::string& overlay_right) {
+  RgbImage image;
+  render_into(image, camera, overlay_left, overlay_right);
+  return image;
+}
+
+void RobotRenderer::render_into(RgbImage& image, const CameraView& camera, const std::string& overlay_left,
+                                const std::string& overlay_right) {
   mjvCamera& cam = gl_->camera;
   cam.type = mjCAMERA_FREE;
   for (int k = 0; k < 3; ++k) cam.lookat[k] = camera.lookat_m[k];
@@ -366,18 +376,17 @@ RgbImage RobotRenderer::render(const CameraView& camera, const std::string& over
     mjr_overlay(mjFONT_BIG, mjGRID_TOPLEFT, viewport, overlay_left.c_str(), overlay_right.c_str(),
                 &gl_->context_mj);
   }
-  RgbImage image;
   image.width = options_.width;
   image.height = options_.height;
   const std::size_t row = static_cast<std::size_t>(options_.width) * 3;
-  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(options_.height));
+  std::vector<std::uint8_t>& bottom_up = gl_->pixels_bottom_up;
+  bottom_up.resize(row * static_cast<std::size_t>(options_.height));
   mjr_readPixels(bottom_up.data(), nullptr, viewport, &gl_->context_mj);
   image.rgb.resize(bottom_up.size());
   for (int y = 0; y < options_.height; ++y) {
     std::memcpy(image.rgb.data() + static_cast<std::size_t>(y) * row,
                 bottom_up.data() + static_cast<std::size_t>(options_.height - 1 - y) * row, row);
   }
-  return image;
 }
 
 RgbImage photograph_mjcf(const std::string& mjcf, PhotoView view, int width, int height) {

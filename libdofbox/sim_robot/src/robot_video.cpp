@@ -208,6 +208,7 @@ struct RobotVideo::Impl {
     const mjModel* renderer_model = nullptr;
     SharedModel hold;
     CameraView camera;
+    RgbImage frame;  // every frame is rendered into this one image
     bool broken = false;
     for (;;) {
       FrameRequest request;
@@ -251,7 +252,7 @@ struct RobotVideo::Impl {
           left = options.title + "\n" + left;
           right = " \n" + right;
         }
-        const RgbImage frame = renderer->render(camera, left, right);
+        renderer->render_into(frame, camera, left, right);
         if (!write_all(frame.rgb.data(), frame.rgb.size())) {
           broken = true;
           continue;

@@ -97,6 +97,9 @@ class RobotRenderer {
   /// (lines separated by '\n', drawn top-left as two columns) when not empty.
   RgbImage render(const CameraView& camera, const std::string& overlay_left = {},
                   const std::string& overlay_right = {});
+  /// The same into `image`, reusing its storage (a video renders every frame into one).
+  void render_into(RgbImage& image, const CameraView& camera, const std::string& overlay_left = {},
+                   const std::string& overlay_right = {});
 
  private:
   struct Gl;
