@@ -69,6 +69,8 @@ include(GNUInstallDirs)
 add_subdirectory(libdofbox)
 add_subdirectory(tools)
 add_subdirectory(exercises)
+# What scripts/lab.sh runs, and nothing else (scripts/build.sh --for lab).
+add_custom_target(lab_programs DEPENDS ${DOFBOX_EXERCISE_TARGETS} ${DOFBOX_TOOL_TARGETS})
 
 # The installable package (docs/writing-your-own-program.md): headers, static
 # libraries and exercises/tools come from their folders' install rules; here the data

@@ -1,10 +1,22 @@
 #!/usr/bin/env bash
 # Configures and builds the toolkit into build/ (executables in build/bin/).
+#
+#   scripts/build.sh               every target the folder is configured for
+#   scripts/build.sh --for lab     only what scripts/lab.sh runs (the exercises and the
+#                                  tools): a new folder is configured without the tests
+#                                  and benchmarks, so GoogleTest need not be installed
+#   scripts/build.sh --for tests   everything, tests and benchmarks included (check.sh)
+#
+# DOFBOX_BUILD_DIR sets the folder (default build/), DOFBOX_JOBS the parallelism.
 set -euo pipefail
-case "$#:${1:-}" in
-  0:) ;;
-  1:-h|1:--help) sed -n '2p' "$0" | sed 's/^# //'; echo "usage: scripts/build.sh (no arguments; DOFBOX_BUILD_DIR, DOFBOX_JOBS)"; exit 0 ;;
-  *) echo "build.sh: unexpected argument '$*' (usage: scripts/build.sh; DOFBOX_BUILD_DIR, DOFBOX_JOBS)" >&2; exit 2 ;;
+usage="usage: scripts/build.sh [--for lab|tests]; DOFBOX_BUILD_DIR, DOFBOX_JOBS"
+purpose=""
+case "$#:${1:-}:${2:-}" in
+  0::) ;;
+  2:--for:lab|2:--for:tests) purpose="$2" ;;
+  2:--for:*) echo "build.sh: unknown purpose '$2' (lab or tests; $usage)" >&2; exit 2 ;;
+  1:-h:|1:--help:) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "build.sh: unexpected argument '$*' ($usage)" >&2; exit 2 ;;
 esac
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DOFBOX_BUILD_DIR:-$root/build}"
@@ -17,5 +29,13 @@ esac
 # configured before keeps its generator (CMake refuses to switch one).
 generator=()
 if [ ! -e "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j "$jobs"
+options=()
+targets=()
+case "$purpose" in
+  # A folder configured before keeps its tests: lab.sh then builds only its programs.
+  lab) [ -e "$build/CMakeCache.txt" ] || options=(-DDOFBOX_BUILD_TESTS=OFF -DDOFBOX_BUILD_BENCH=OFF)
+       targets=(--target lab_programs) ;;
+  tests) options=(-DDOFBOX_BUILD_TESTS=ON -DDOFBOX_BUILD_BENCH=ON) ;;
+esac
+cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${options[@]}" >/dev/null
+cmake --build "$build" -j "$jobs" "${targets[@]}"

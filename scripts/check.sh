@@ -22,12 +22,26 @@ case "$#:${1:-}" in
   *) echo "check.sh: unknown argument '$*' (usage: scripts/check.sh [--sanitize])" >&2; exit 2 ;;
 esac
 
-"$root/scripts/install-deps.sh"
+now() { date +%s; }
+t_start=$(now)
+# The phases' wall times, printed at the end whatever the outcome.
+phases() {
+  local t_end; t_end=$(now)
+  echo "check.sh$([ "$sanitize" -eq 1 ] && echo " --sanitize") phases: packages $((t_packages - t_start)) s," \
+       "build $((t_build - t_packages)) s, tests $((t_end - t_build)) s, total $((t_end - t_start)) s" \
+       "($(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg))"
+}
+"$root/scripts/install-deps.sh" --for tests
+t_packages=$(now)
 
 if [ "$sanitize" -eq 0 ]; then
   build="${DOFBOX_BUILD_DIR:-$root/build}"
-  "$root/scripts/build.sh"
-  exec ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 600
+  "$root/scripts/build.sh" --for tests
+  t_build=$(now)
+  status=0
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 600 || status=$?
+  phases
+  exit "$status"
 fi
 
 # --- sanitized build and run ---------------------------------------------------------
@@ -44,6 +58,7 @@ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-Og -g1 -DNDEBUG" \
   -DDOFBOX_SANITIZE=address,undefined -DDOFBOX_BUILD_BENCH=OFF >/dev/null
 DOFBOX_BUILD_DIR="$build" "$root/scripts/build.sh"
+t_build=$(now)
 
 # Every report aborts its process. An ASan or LSan report also goes to a file in $logs,
 # and any file there fails the run: a CLI test that expects a program to fail (exit != 0)
@@ -77,4 +92,5 @@ fi
 if [ "$status" -eq 0 ]; then
   echo "check.sh --sanitize: all tests passed under AddressSanitizer, LeakSanitizer and UBSan, no report"
 fi
+phases
 exit "$status"

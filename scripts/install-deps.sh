@@ -1,40 +1,77 @@
 #!/usr/bin/env bash
-# Installs every Debian package the DOF BOX II toolkit needs. Idempotent: packages
-# already present are skipped, and apt is only consulted when something is missing.
+# Installs the Debian packages the DOF BOX II toolkit needs for a purpose. Idempotent:
+# packages already present are skipped, and apt is only consulted when something is missing.
+#
+#   scripts/install-deps.sh [--for lab|tests|all]   (default: all)
+#
+#   lab    what scripts/lab.sh uses: build the exercises and tools, run them, draw the
+#          figures, write the report and its PDF
+#   tests  lab plus what scripts/check.sh adds: GoogleTest, Google Benchmark, the
+#          independent checks (Octave), the live view's X server, terminal tools, fuzzing
+#   all    the same as tests today (every package any script of the project uses)
+#   --list print the packages of the purpose, one a line, and install nothing
 set -euo pipefail
-case "$#:${1:-}" in
-  0:) ;;
-  1:-h|1:--help) sed -n '2,3p' "$0" | sed 's/^# //'; exit 0 ;;
-  *) echo "install-deps.sh: unexpected argument '$*' (usage: scripts/install-deps.sh)" >&2; exit 2 ;;
-esac
+usage="usage: scripts/install-deps.sh [--for lab|tests|all] [--list]"
+purpose=all
+list_only=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --for)
+      [ $# -ge 2 ] || { echo "install-deps.sh: --for needs a purpose: lab, tests or all ($usage)" >&2; exit 2; }
+      case "$2" in
+        lab|tests|all) purpose="$2" ;;
+        *) echo "install-deps.sh: unknown purpose '$2' (lab, tests or all; $usage)" >&2; exit 2 ;;
+      esac
+      shift 2 ;;
+    --list) list_only=1; shift ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-deps.sh: unexpected argument '$1' ($usage)" >&2; exit 2 ;;
+  esac
+done
 
-packages=(
+# The one list of what each purpose needs.
+lab_packages=(
   # build
   build-essential cmake ninja-build pkg-config git
   # C++ libraries
   libeigen3-dev libboost-dev libboost-system-dev libfmt-dev libcli11-dev
   libmatio-dev libtomlplusplus-dev nlohmann-json3-dev
   libmujoco-dev libqhull-dev
-  # pictures and videos of the simulated robot (issue 11): MuJoCo's renderer on Mesa's
-  # headless EGL (llvmpipe), PNG files, H.264 by ffmpeg (ffprobe checks it in the tests)
+  # pictures and videos of the simulated robot: MuJoCo's renderer on Mesa's headless
+  # EGL (llvmpipe), PNG files, H.264 by ffmpeg
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev ffmpeg
-  # the live view (dofbox-view, --view): a GLFW window; its CI test runs it under Xvfb
-  # and plays mouse and keys at it with xdotool
-  libglfw3-dev xvfb xauth xdotool
+  # the live view (dofbox-view, --view) is a GLFW window, linked by the library
+  libglfw3-dev
+  # figures
+  python3 python3-numpy python3-scipy python3-matplotlib
+  # the lab report (scripts/report.sh): templates, and its PDF printed by Chromium;
+  # lab.sh --time
+  python3-jinja2 chromium bc
+)
+test_packages=(
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (libFuzzer + sanitizers come with clang's runtime)
   clang libclang-rt-14-dev
-  # plots and independent checks
-  python3 python3-numpy python3-scipy python3-matplotlib
+  # independent checks of the figures and results in Octave (headless: gnuplot)
   octave octave-control gnuplot-nox fonts-freefont-otf
-  # the lab report and class overview (scripts/report.sh): templates, PDF, browser tests
-  python3-jinja2 chromium
+  # the live view's test runs it under Xvfb and plays mouse and keys at it
+  xvfb xauth xdotool
   # terminal tests
-  socat bc
-  # spreading a class's regeneration over machines (README, "For teaching assistants")
+  socat
+  # spreading a class's regeneration over machines (README, "For teaching assistants"),
+  # tested by tests/cli/regenerate_parallel.sh
   parallel
 )
+case "$purpose" in
+  lab) packages=("${lab_packages[@]}") ;;
+  tests|all) packages=("${lab_packages[@]}" "${test_packages[@]}") ;;
+esac
+
+if [ "$list_only" -eq 1 ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 # One dpkg-query for all of them (one call per package cost ~1 s of every lab.sh run).
 # It exits 1 when dpkg has never heard of one of them (a package new to this machine):
@@ -47,11 +84,11 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+  echo "install-deps: all ${#packages[@]} packages for '$purpose' present"
   exit 0
 fi
 
-echo "install-deps: installing ${missing[*]}"
+echo "install-deps: installing for '$purpose': ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive

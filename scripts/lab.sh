@@ -35,9 +35,9 @@ done
 
 now() { date +%s.%N; }
 t0=$(now)
-"$root/scripts/install-deps.sh"
+"$root/scripts/install-deps.sh" --for lab
 t1=$(now)
-"$root/scripts/build.sh"
+"$root/scripts/build.sh" --for lab
 t2=$(now)
 status=0
 "$root/scripts/regenerate.sh" --bin "$build/bin" --out "$out" --jobs "$jobs" || status=$?

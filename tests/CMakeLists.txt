@@ -13,6 +13,8 @@ file(GLOB DOFBOX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.s
 foreach(script ${DOFBOX_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+  # A check that cannot run here exits 77 (tests/cli/skips.bash): skipped, not passed.
+  set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
 # The components' direction is enforced by the build (docs/architecture.md): this

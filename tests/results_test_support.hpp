@@ -9,6 +9,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -123,6 +124,13 @@ inline std::string octave_path() {
   if (r.exit_code != 0) return "";
   while (!r.output.empty() && r.output.back() == '\n') r.output.pop_back();
   return r.output;
+}
+
+/// True under CI=true, where everything scripts/install-deps.sh provides must be present:
+/// a check of it may be skipped elsewhere, never there.
+inline bool under_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
 }
 
 inline constexpr const char* kOctaveMissing =

@@ -19,6 +19,7 @@
 #include "dofbox/bus/bus_errors.hpp"
 #include "dofbox/bus/module_bus.hpp"
 #include "dofbox/bus/translator_client.hpp"
+#include "dofbox/module/register_map.hpp"
 #include "dofbox/sim/simulated_bench.hpp"
 
 using namespace dofbox;
@@ -256,6 +257,19 @@ TEST(I2cDevTransport, TheRealIoctlPath) {
     ModuleBus modules(client);
     const auto found = modules.scan();  // whatever is on it: the ioctls must go through
     RecordProperty("modules_found", static_cast<int>(found.size()));
+    // What answered is a set of valid 7-bit addresses, the same on a second scan, and a
+    // module found there answers a register read with a mode the firmware knows.
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      EXPECT_GE(found[i], 0x08) << "reserved address answered";
+      EXPECT_LE(found[i], 0x77) << "reserved address answered";
+      if (i > 0) EXPECT_LT(found[i - 1], found[i]) << "scan order or duplicate";
+    }
+    EXPECT_EQ(modules.scan(), found) << "a second scan of " << bus << " found other devices";
+    if (!found.empty()) {
+      const auto mode = modules.get_raw(found.front(), "mode");
+      EXPECT_GE(mode, 0);
+      EXPECT_LE(mode, static_cast<std::int64_t>(ControlMode::position));
+    }
   } catch (const TransportError& e) {
     // A bus we may not open (permissions) or an SMBus-only adapter is a refusal with
     // advice, not a crash; say so and skip.

@@ -98,9 +98,10 @@ TEST(JointTrajectoryCheck, QuickRunOfTheShippedGaitReportsEveryExceedanceByTheMa
                                        e.start_s)),
               std::string::npos);
   }
-  if (over) {
-    EXPECT_FALSE(c.torques_ok);
-  }
+  // The shipped gait is made within the rating less its margin: no exceedance at all.
+  EXPECT_FALSE(over) << printed;
+  EXPECT_TRUE(c.exceedances.empty()) << printed;
+  EXPECT_TRUE(c.torques_ok) << printed;
   // The verdict holds both maxima to the rating less the margin of data/module.toml.
   EXPECT_DOUBLE_EQ(c.required_torque_margin, nominal_module_parameters().mechanics.torque_margin);
   EXPECT_NEAR(c.torque_limit_Nm(), (1 - c.required_torque_margin) * c.torque_rating_Nm, 1e-15);

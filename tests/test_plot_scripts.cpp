@@ -283,5 +283,8 @@ TEST(ResultFolderPlots, EveryPlotScriptDrawsAnInterruptedRunMarkedAsSuch) {
   for (const auto& entry : fs::recursive_directory_iterator(interrupted_root)) {
     if (entry.path().extension() == ".png") expect_plausible_png(entry.path());
   }
-  if (!octave) GTEST_SKIP() << dofbox::test::kOctaveMissing;
+  if (!octave) {
+    if (dofbox::test::under_ci()) FAIL() << dofbox::test::kOctaveMissing;
+    GTEST_SKIP() << dofbox::test::kOctaveMissing;
+  }
 }

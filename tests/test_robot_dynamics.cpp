@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "dofbox/module/module_load.hpp"
+#include "dofbox/module/module_parameters.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
 #include "dofbox/sim_robot/robot_geometry.hpp"
 
@@ -31,16 +32,34 @@ TEST(RobotDynamics, HoldTorquesOfBothSidesAddUpToTheWholeRobotsGravityTorque) {
   EXPECT_THROW(gravity_hold_torque_Nm(world, 6, true), RangeError);
 }
 
-TEST(RobotDynamics, CantileverTorqueOfAStraightChainIsItsWeightTimesHalfItsLength) {
-  // The inchworm flat: beyond the last hinge nothing is lifted; beyond the first hinge
-  // (m1's hinge) the distal side is the rest of the chain.
+TEST(RobotDynamics, CantileverTorqueOfAStraightChainIsItsWeightTimesItsLevers) {
+  // The inchworm flat: the distal side of hinge k (module k + 1's, counting from 1) is
+  // modules k + 2 ... 6 and the male connectors between them. By hand, from the design
+  // data alone (handout 3.2.1): module n's base lies at (n - 1) x spacing, its hinge at
+  // base + hinge height, its centre of gravity at base + cg; the connector joining n and
+  // n + 1 sits on n's output square, on n's hinge. Torque = g x sum(mass x lever).
   const RobotDescription robot = load_robot_description(robot_file("inchworm"));
-  RobotWorld world(robot, nominal_module_parameters());
+  const ModuleParameters module = nominal_module_parameters();
+  RobotWorld world(robot, module);
   compute_forward(world);
+  const double spacing = module.mechanics.connector_spacing_m;
+  const double hinge = robot.geometry.hinge_height_m;
+  const double cg = module.mechanics.centre_of_gravity_height_m;
+  const std::size_t n_modules = robot.modules.size();
+  for (std::size_t k = 0; k + 1 < n_modules; ++k) {
+    double moment_kg_m = 0.0;
+    for (std::size_t n = k + 2; n <= n_modules; ++n) {  // distal modules, counted from 1
+      moment_kg_m += module.mechanics.mass_kg * (double(n - k - 2) * spacing + spacing - hinge + cg);
+    }
+    for (std::size_t n = k + 1; n < n_modules; ++n) {  // the connector on module n's hinge
+      moment_kg_m += module.mechanics.male_connector_mass_kg * double(n - k - 1) * spacing;
+    }
+    const double expected_Nm = kGravity_m_s2 * moment_kg_m;
+    // Exact up to the connector's place on its square (+/- half a width, 6 g each) and
+    // the output plate's, both on the hinge's vertical: 1e-3 N m covers them.
+    EXPECT_NEAR(std::abs(gravity_hold_torque_Nm(world, k, true)), expected_Nm, 1e-3) << "hinge of module " << k + 1;
+  }
   EXPECT_NEAR(gravity_hold_torque_Nm(world, 5, true), 0.0, 1e-9) << "nothing beyond m6's hinge but its own end";
-  const double middle = std::abs(gravity_hold_torque_Nm(world, 2, true));
-  EXPECT_GT(middle, 0.3);
-  EXPECT_LT(middle, 1.5);
 }
 
 TEST(RobotDynamics, PlannedInverseDynamicsOfTheSimulatedMotionReturnsTheAppliedTorques) {

@@ -1,4 +1,5 @@
 #include "dofbox/sim_robot/gait_playback.hpp"
+#include "dofbox/sim_robot/robot_dynamics.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 
 #include <cmath>
@@ -80,11 +81,19 @@ TEST_F(RobotWorldTest, PdHoldsAJointAngle) {
   pd->set_target_rad(0.5);
   world.set_drive(0, std::move(pd));
   world.step_for(2.0);
-  // m1's joint lifts the rest of the chain: 4 N m/rad against gravity leaves an offset,
-  // but the joint sits near its target, velocity settled.
-  EXPECT_NEAR(world.joint_angle_rad(0), 0.5, 0.25);
+  // Settled, the sampled PD's torque is kp (target - angle) - kd velocity, so the angle
+  // sits below its target by torque / kp; that torque holds at least the weight of the
+  // side the joint lifts (m1's main part, its statics in robot_dynamics.hpp), the floor
+  // under the other side can only add to it. 1e-3 rad: kd x the settled velocity, and
+  // the torque held from the last 264 Hz tick.
+  const TorquePdGains gains;
+  const double angle = world.joint_angle_rad(0);
+  const double torque = world.joint_torque_Nm(0);
+  EXPECT_NEAR(angle, 0.5 - (torque + gains.kd_Nm_s_per_rad * world.joint_velocity_rad_s(0)) / gains.kp_Nm_per_rad,
+              1e-3);
+  EXPECT_GE(torque, std::abs(gravity_hold_torque_Nm(world, 0, false)) - 1e-3);
+  EXPECT_LE(torque, gains.max_torque_Nm);
   EXPECT_NEAR(world.joint_velocity_rad_s(0), 0.0, 0.05);
-  EXPECT_LE(std::abs(world.joint_torque_Nm(0)), 1.0);
 }
 
 TEST_F(RobotWorldTest, DogStandsStillUnderZeroTargets) {

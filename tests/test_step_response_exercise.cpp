@@ -65,6 +65,14 @@ TEST(StepResponseExercise, SmallStepIsLinearLargeStepSaturates) {
   const auto m = run_step_response_exercise(context, writer, 0x10, design, protocol);
 
   ASSERT_EQ(m.size(), 2u);
+  // A 3-count step is read in whole counts: the measured 63 % crossing (1.9 counts) is
+  // where the trace steps from 1 to 2, i.e. where the true response passes 1.5 or 2.5
+  // counts (50 % or 83 % of the step), give or take one 264 Hz sample h. For a first-order
+  // loop of time constant tau that is 0.69 tau - h ... 1.79 tau + h, so the measured
+  // first-order bandwidth can lie anywhere in about 0.46x ... 3.2x the prediction at
+  // tau ~ 10 ms. The window below lies inside that range. It cannot be tightened with a
+  // larger step either: one of 30 counts, far from saturating, reads much slower than
+  // the linear prediction (the nonlinearity handout 5.4.2.2.2 asks students to explain).
   EXPECT_GE(m[0].bandwidth_Hz, 0.5 * design.predicted_first_order_Hz);
   EXPECT_LE(m[0].bandwidth_Hz, 2.0 * design.predicted_first_order_Hz);
   EXPECT_LT(m[0].saturated_fraction, 0.05);

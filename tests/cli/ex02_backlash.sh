@@ -8,6 +8,7 @@
 set -euo pipefail
 bin="$1"
 src="$2"
+source "$src/tests/cli/skips.bash"
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/dofbox-ex02-XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 python="$("$src/scripts/python_with_matplotlib.sh")"
@@ -70,6 +71,7 @@ if command -v octave > /dev/null; then
     || { grep -v "ignoring const execution_exception" "$tmp/octave.log"; echo "octave plot failed"; exit 1; }
   for f in backlash_vs_position backlash_bars; do test -s "$tmp/all/ex02_backlash/figures/${f}_octave.png"; done
 else
-  echo "octave not installed: Octave plot not checked (scripts/install-deps.sh)"
+  skip_check "the Octave plot" "octave not installed"
 fi
+finish_checks
 echo "ex02_backlash: all checks passed"

@@ -7,6 +7,7 @@
 set -euo pipefail
 bin="$1"
 src="$2"
+source "$src/tests/cli/skips.bash"
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/dofbox-ex03-XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 python="$("$src/scripts/python_with_matplotlib.sh")"
@@ -60,6 +61,7 @@ if command -v octave > /dev/null; then
     || { grep -v "ignoring const execution_exception" "$tmp/octave.log"; echo "octave plot failed"; exit 1; }
   for f in pot_vs_encoder spread; do test -s "$folder/figures/${f}_octave.png"; done
 else
-  echo "octave not installed: Octave plot not checked (scripts/install-deps.sh)"
+  skip_check "the Octave plot" "octave not installed"
 fi
+finish_checks
 echo "ex03_resolution: all checks passed"

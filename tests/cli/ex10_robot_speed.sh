@@ -4,6 +4,7 @@
 set -euo pipefail
 BIN=$1
 SRC=$2
+source "$SRC/tests/cli/skips.bash"
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 "$BIN/ex10_robot_speed" --quick --yes --no-video --out "$OUT" > "$OUT/ex10.txt"
@@ -35,5 +36,8 @@ if PY=$("$SRC/scripts/python_with_matplotlib.sh" 2>/dev/null); then
   for f in repetitions speed distance_vs_commanded odometry; do
     test -s "$OUT/ex10_robot_speed/figures/$f.png"
   done
+else
+  skip_check "the plot scripts" "no Python with matplotlib (scripts/python_with_matplotlib.sh)"
 fi
+finish_checks
 echo "ex10 CLI: ok"

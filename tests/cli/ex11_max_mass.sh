@@ -5,6 +5,7 @@
 set -euo pipefail
 BIN=$1
 SRC=$2
+source "$SRC/tests/cli/skips.bash"
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 "$BIN/ex11_max_mass" --quick --yes --no-video --out "$OUT" > "$OUT/ex11.txt"
@@ -36,5 +37,8 @@ PY
 if PY=$("$SRC/scripts/python_with_matplotlib.sh" 2>/dev/null); then
   "$PY" "$SRC/scripts/plot_ex11.py" "$OUT/ex11_max_mass" > /dev/null
   test -s "$OUT/ex11_max_mass/figures/max_mass.png"
+else
+  skip_check "the plot scripts" "no Python with matplotlib (scripts/python_with_matplotlib.sh)"
 fi
+finish_checks
 echo "ex11 CLI: ok"

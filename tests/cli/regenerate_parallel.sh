@@ -44,12 +44,11 @@ n=$(ls "$BIN"/ex[0-9][0-9]_* | wc -l)
 grep -q "^kit  seed  ex01" "$OUT/j2.txt"
 grep -q "^01   7  *ok " "$OUT/j2.txt"
 grep -q "^02   107  *ok " "$OUT/j2.txt"
-# Nothing failed; ex08 may be "suspect": the simulated joints still exceed the module's
-# 1 N m rating (issue 10), which its plausibility check reports. Suspect counts as done.
+# Every exercise of both kits is "ok": a suspect result is a plausibility check that
+# failed, and no exercise of the simulated bench is expected to fail one.
 for f in "$OUT/j2.txt" "$OUT/j1.txt"; do
   line=$(grep "^total: " "$f")
-  [[ "$line" =~ ^total:\ ([0-9]+)\ ok(,\ ([0-9]+)\ suspect)?$ ]] || { echo "not all ok/suspect: $line" >&2; exit 1; }
-  [ $(( BASH_REMATCH[1] + ${BASH_REMATCH[3]:-0} )) -eq $((2 * n)) ] || { echo "expected $((2 * n)) done: $line" >&2; exit 1; }
+  [ "$line" = "total: $((2 * n)) ok" ] || { cat "$f" >&2; echo "expected all $((2 * n)) exercises ok: $line" >&2; exit 1; }
 done
 [ "$(grep '^total: ' "$OUT/j1.txt")" = "$(grep '^total: ' "$OUT/j2.txt")" ] || { echo "--jobs 1 and 2 differ in status" >&2; exit 1; }
 
@@ -79,7 +78,10 @@ PY
 compare "$OUT/j2/kit-01" "$OUT/j1/kit-01"
 compare "$OUT/j2/kit-02" "$OUT/j1/kit-02"
 # The seeds differ from kit to kit, so do the results.
-! cmp -s "$OUT/j1/kit-01/ex01_reducer_efficiency/data.csv" "$OUT/j1/kit-02/ex01_reducer_efficiency/data.csv"
+# (set -e does not stop at a command inverted with "!": the test says so itself.)
+if cmp -s "$OUT/j1/kit-01/ex01_reducer_efficiency/data.csv" "$OUT/j1/kit-02/ex01_reducer_efficiency/data.csv"; then
+  echo "kits 1 and 2 (seeds 7 and 107) gave the same ex01 data.csv" >&2; exit 1
+fi
 if [ -n "$python" ]; then
   # Every exercise's figures were drawn (through scripts/plot_server.py).
   for d in "$OUT"/j2/kit-0[12]/ex[0-9][0-9]_*/; do
