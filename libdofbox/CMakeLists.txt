@@ -63,7 +63,7 @@ dofbox_component(robot
 # robot: the robot's own odometry (robot_odometry.hpp) poses the robot description.
 dofbox_component(analysis
   SOURCES backlash_analysis.cpp chain_odometry.cpp contact_odometry.cpp efficiency_analysis.cpp module_linear_model.cpp pd_design.cpp
-          plant_identification.cpp position_loop_design.cpp resolution_analysis.cpp robot_odometry.cpp step_metrics.cpp
+          plant_identification.cpp position_loop_design.cpp resolution_analysis.cpp robot_odometry.cpp gait_stride.cpp step_metrics.cpp
           support_polygon.cpp transfer_function.cpp
   PUBLIC dofbox::module dofbox::robot
   PRIVATE Eigen3::Eigen)

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dofbox/analysis/gait_stride.hpp"
 #include "dofbox/base/sample_statistics.hpp"
 #include "dofbox/results/plausibility.hpp"
 #include "results_test_support.hpp"
@@ -34,10 +35,15 @@ TEST(RobotSpeedRun, SimulatedRobotWalksBothWaysOverTheBus) {
   ASSERT_EQ(r.repetition_distances_m.size(), 10u);
   EXPECT_DOUBLE_EQ(r.step_mean_m, sample_mean(r.repetition_distances_m));
   EXPECT_DOUBLE_EQ(r.step_sd_m, sample_standard_deviation(r.repetition_distances_m));
-  // The straight, torque-rated wave (issue 10) crawls ~78 mm per 4.31 s period.
-  EXPECT_GT(r.step_mean_m, 0.04) << "one period forwards moves the robot";
-  EXPECT_GT(r.forward_speed_m_per_s, 0.005);
-  EXPECT_LT(r.backward_speed_m_per_s, -0.005);
+  // The step and the speeds against the gait's no-slip stride (its kinematics and
+  // contact sequence, analysis/gait_stride.hpp, no simulation), within 10 %: the
+  // modules lag their commands and a stance corner creeps a little, each a few per cent
+  // of the stride (docs/results.md, ex10).
+  const Gait& gait = o->exercise->gait();
+  const double stride_m = no_slip_stride_m(o->exercise->robot(), gait, GaitDirection::forwards);
+  EXPECT_NEAR(r.step_mean_m, stride_m, 0.10 * stride_m);
+  EXPECT_NEAR(r.forward_speed_m_per_s, stride_m / gait.period_s, 0.10 * stride_m / gait.period_s);
+  EXPECT_NEAR(r.backward_speed_m_per_s, -stride_m / gait.period_s, 0.10 * stride_m / gait.period_s);
   EXPECT_GE(std::abs(r.backward_distance_m), 0.2);
   EXPECT_GT(r.round_trip_speed_m_per_s, 0.005);
   // Back and forth is run 0 walked back as many periods: it ends near the start (the

@@ -1,3 +1,4 @@
+#include "dofbox/analysis/gait_stride.hpp"
 #include "dofbox/sim_robot/gait_playback.hpp"
 #include "dofbox/sim_robot/robot_dynamics.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
@@ -127,27 +128,24 @@ Walk walk(const RobotDescription& robot, const ModuleParameters& module, const G
   return {b1.x() - b0.x(), c1.x() - c0.x(), c1.y() - c0.y()};
 }
 
-TEST_F(RobotWorldTest, InchwormWalksForwardsAndBackwards) {
-  const double seconds = 10.0;
-  const Walk fwd = walk(inchworm_, module_, wave_, GaitDirection::forwards, seconds);
-  const Walk bwd = walk(inchworm_, module_, wave_, GaitDirection::backwards, seconds);
-  std::cout << "inchworm over " << seconds << " s: forwards base " << fwd.base_dx_m * 1e3 / seconds
-            << " mm/s (CoM " << fwd.com_dx_m * 1e3 / seconds << ", lateral " << fwd.com_dy_m * 1e3 / seconds
-            << "), backwards base " << bwd.base_dx_m * 1e3 / seconds << " mm/s (CoM "
-            << bwd.com_dx_m * 1e3 / seconds << ", lateral " << bwd.com_dy_m * 1e3 / seconds << ")\n";
-  // The straight wave (three-module wavelength, issue 10) crawls ~10 mm/s (the former
-  // six-module wave ~40, facts.md, but it turned); demand at least 5 mm/s each way, and
-  // little sideways motion.
-  EXPECT_GT(fwd.base_dx_m, 0.005 * seconds);
-  EXPECT_GT(fwd.com_dx_m, 0.005 * seconds);
-  EXPECT_LT(bwd.base_dx_m, -0.005 * seconds);
-  EXPECT_LT(bwd.com_dx_m, -0.005 * seconds);
+TEST_F(RobotWorldTest, TheWaveWalksTheStrideItsKinematicsPredict) {
+  // Three whole periods each way against the no-slip stride of the commanded gait
+  // (analysis/gait_stride.hpp, no simulation). Within 10 %: the prediction assumes the
+  // commanded angles are reached and the corner on the floor does not move; the
+  // stand-in PD lags its command and MuJoCo's soft contacts let a stance corner creep
+  // (shared/notes/facts.md), each a few per cent of the stride.
+  const double stride_m = no_slip_stride_m(inchworm_, wave_, GaitDirection::forwards);
+  const double periods = 3.0;
+  const Walk fwd = walk(inchworm_, module_, wave_, GaitDirection::forwards, periods * wave_.period_s);
+  const Walk bwd = walk(inchworm_, module_, wave_, GaitDirection::backwards, periods * wave_.period_s);
+  EXPECT_NEAR(fwd.com_dx_m / periods, stride_m, 0.1 * stride_m);
+  EXPECT_NEAR(bwd.com_dx_m / periods, -stride_m, 0.1 * stride_m);
+  // The base (m1) goes where the centre of mass goes, and the walk stays straight:
+  // sideways less than a fifth of the way forwards.
+  EXPECT_NEAR(fwd.base_dx_m, fwd.com_dx_m, 0.1 * stride_m);
+  EXPECT_NEAR(bwd.base_dx_m, bwd.com_dx_m, 0.1 * stride_m);
   EXPECT_LT(std::abs(fwd.com_dy_m), 0.2 * std::abs(fwd.com_dx_m));
   EXPECT_LT(std::abs(bwd.com_dy_m), 0.2 * std::abs(bwd.com_dx_m));
-  // Reversing the phase reverses the walk at a similar speed.
-  const double ratio = -bwd.com_dx_m / fwd.com_dx_m;
-  EXPECT_GT(ratio, 0.7);
-  EXPECT_LT(ratio, 1.4);
 }
 
 TEST_F(RobotWorldTest, ContactForceOfAPayloadAtRestIsItsWeight) {
