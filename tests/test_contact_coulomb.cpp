@@ -152,7 +152,9 @@ double walk_with_pd(double floor_friction, double* max_normal_N) {
   RobotWorld world(robot, module, options);
   const mjModel& m = world.model();
   for (int g = 0; g < m.ngeom; ++g) {
-    if (floor_friction == 0) EXPECT_EQ(m.geom_condim[g], 1) << "geom " << g;
+    if (floor_friction == 0) {
+      EXPECT_EQ(m.geom_condim[g], 1) << "geom " << g;
+    }
   }
   play_gait_with_pd(world, gait, GaitDirection::forwards);
   // The centre of mass: with no horizontal external force it cannot move, whatever the
