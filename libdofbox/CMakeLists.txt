@@ -27,7 +27,7 @@ endfunction()
 
 dofbox_component(base
   SOURCES atomic_file.cpp clock.cpp data_file.cpp install_paths.cpp interrupt.cpp linear_fit.cpp real_time_pacer.cpp
-          sample_statistics.cpp
+          sample_statistics.cpp strict_number.cpp
   PUBLIC fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
 configure_file(base/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/dofbox/base/version.hpp @ONLY)
 target_include_directories(dofbox_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include>)
@@ -93,7 +93,7 @@ dofbox_component(sim_robot
 dofbox_component(lab
   SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_streaming.cpp position_moves.cpp
           protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp robot_wait_clock.cpp
-          upstream_input.cpp
+          upstream_input.cpp keep_alive.cpp
   PUBLIC dofbox::bus dofbox::results dofbox::robot CLI11::CLI11
   PRIVATE dofbox::sim_robot)
 

@@ -13,6 +13,11 @@ file(GLOB DOFBOX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.s
 foreach(script ${DOFBOX_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+  # The bench fault suite: programs stopped at their prompts against dofbox-sim
+  # (ctest -L bench-faults).
+  if(name MATCHES "^bench_faults_")
+    set_tests_properties(cli.${name} PROPERTIES LABELS bench-faults)
+  endif()
 endforeach()
 
 # The components' direction is enforced by the build (docs/architecture.md): this

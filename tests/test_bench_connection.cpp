@@ -1,5 +1,13 @@
 #include "dofbox/lab/bench_connection.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <sstream>
+#include <string>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -46,4 +54,48 @@ TEST(BenchConnection, UnknownDialectIsRejected) {
   BenchOptions options;
   options.dialect = "morse";
   EXPECT_THROW(BenchConnection bench(options), Error);
+}
+
+// A child the toolkit starts (ffmpeg for the video, a plot script, the browser) must not
+// inherit the bench's serial port, its pseudo-terminal or a socket: it would keep the
+// port busy after the program ended. A real child, spawned while the simulated bench
+// (pty master, device host pipes, the serial port on the slave) is open, lists the
+// descriptors it holds from /proc.
+TEST(BenchConnection, AChildStartedWhileTheBenchIsOpenHoldsNoPortPtyOrSocket) {
+  BenchConnection bench(BenchOptions{});
+  ASSERT_EQ(bench.bus().scan().size(), 6u);
+  int out[2];
+  ASSERT_EQ(::pipe2(out, O_CLOEXEC), 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  const char* argv[] = {"/bin/sh", "-c", "for f in /proc/$$/fd/*; do echo \"${f##*/} $(readlink \"$f\")\"; done",
+                        nullptr};
+  pid_t child = -1;
+  ASSERT_EQ(::posix_spawn(&child, "/bin/sh", &actions, nullptr, const_cast<char**>(argv), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(out[1]);
+  std::string listing;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) > 0;) listing.append(buffer, static_cast<std::size_t>(n));
+  ::close(out[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << listing;
+  std::istringstream lines(listing);
+  int inherited = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    int fd = -1;
+    std::string target;
+    words >> fd >> target;
+    if (fd <= 2) continue;  // its own stdin, stdout, stderr
+    ++inherited;
+    EXPECT_THAT(target, ::testing::Not(HasSubstr("/dev/pts/"))) << "fd " << fd;
+    EXPECT_THAT(target, ::testing::Not(HasSubstr("ptmx"))) << "fd " << fd;
+    EXPECT_THAT(target, ::testing::Not(HasSubstr("socket:"))) << "fd " << fd;
+    EXPECT_THAT(target, ::testing::Not(HasSubstr(bench.port()))) << "fd " << fd;
+  }
+  // The shell's own descriptor of the directory it lists is the only one expected.
+  EXPECT_LE(inherited, 1) << listing;
 }

@@ -139,7 +139,7 @@ TEST(Firmware, SpeedRegisterCountsOverEightTicks) {
 
 TEST(Firmware, WatchdogTurnsTheMotorOffWhenThePcIsSilent) {
   Firmware fw;
-  fw.write("watchdog_ms", 100);  // 26.4 ticks -> trips at tick 27
+  fw.write("watchdog_timeout", 100);  // 26.4 ticks -> trips at tick 27
   fw.write("mode", static_cast<int>(ControlMode::pwm));
   fw.write("pwm_setpoint", 80);
   for (int k = 0; k < 26; ++k) ASSERT_EQ(fw.tick(at(0)), 80) << k;

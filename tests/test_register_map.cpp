@@ -62,7 +62,7 @@ TEST(RegisterMap, ShippedMapHasTheHandoutsGainRegisters) {
   const RegisterMap& map = RegisterMap::shipped();
   for (const char* name : {"KP", "KpDivPos", "KD", "KdDivPos", "position_setpoint",
                            "encoder_position", "potentiometer", "motor_current", "applied_pwm",
-                           "watchdog_ms", "encoder_zero", "status", "mode", "device_id"}) {
+                           "watchdog_timeout", "encoder_zero", "status", "mode", "device_id"}) {
     EXPECT_NE(map.find(name), nullptr) << name;
   }
   EXPECT_EQ(map.at("pwm_setpoint").min, -128);  // handout 5.4.1.1

@@ -95,7 +95,7 @@ TEST(SimulatedModule, SameSeedSameRunDifferentSeedsDifferentModules) {
 
 TEST(SimulatedModule, WatchdogStopsTheMotorWhenTheBusGoesSilent) {
   SimulatedModule m(nominal(), 1, {}, exact());
-  m.firmware().write("watchdog_ms", 50);
+  m.firmware().write("watchdog_timeout", 50);
   m.firmware().write("mode", static_cast<int>(ControlMode::pwm));
   m.firmware().write("pwm_setpoint", 100);
   m.advance_to(0.04);

@@ -45,6 +45,23 @@ Summary sample() {
 
 }  // namespace
 
+TEST(Summary, AFailedRunSaysSoWithItsReason) {
+  TempDir dir("summary-failed");
+  dofbox::Summary s = sample();
+  s.provenance.status = RunStatus::failed;
+  s.provenance.status_reason = "end of input while asking for: distance moved forwards [cm]";
+  dofbox::write_summary_json(dir / "summary.json", s);
+  const nlohmann::json j = dofbox::read_summary_json(dir / "summary.json");
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["provenance"]["status"], "failed");
+  EXPECT_EQ(j["provenance"]["status_reason"], "end of input while asking for: distance moved forwards [cm]");
+  // A complete run has no reason to give.
+  s.provenance.status = RunStatus::complete;
+  s.provenance.status_reason.clear();
+  dofbox::write_summary_json(dir / "summary.json", s);
+  EXPECT_FALSE(dofbox::read_summary_json(dir / "summary.json")["provenance"].contains("status_reason"));
+}
+
 TEST(Summary, HoldsResultsWithUnitsParametersColumnsAndProvenance) {
   TempDir dir("summary");
   dofbox::write_summary_json(dir / "summary.json", sample());

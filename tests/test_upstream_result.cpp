@@ -37,6 +37,8 @@ fs::path write_ex01(const fs::path& root, bool simulated, double eta, const std:
     out.set_result("efficiency", eta, "");
     out.plausibility().positive_at_most("efficiency", eta, 1.0, "", "test");
     out.finish(status);
+  } else if (status == RunStatus::failed) {
+    out.finish(status, "end of input while asking for: Mass in place (Enter)");
   }  // else: the writer's destructor marks it interrupted, as a Ctrl-C does
   return folder.summary_path();
 }
@@ -131,6 +133,29 @@ TEST(UpstreamResult, EfficiencyChoiceOptionThenEx01ThenNominal) {
   const UpstreamResult bad = read_upstream_result(write_ex01(root.path(), true, 1122.6, "2026-12-16T09:30:00Z"));
   EXPECT_EQ(bad.input.status, "suspect");
   EXPECT_DOUBLE_EQ(choose_efficiency(0.0, &bad, false, 0.8, warnings).value, 0.8);
-  EXPECT_THAT(warnings.str(), HasSubstr("has no usable results.efficiency"));
-  EXPECT_THROW(choose_efficiency(0.0, &bad, true, 0.8, warnings), Error);
+  EXPECT_THAT(warnings.str(), HasSubstr("has no usable results.efficiency (found 1122.6;"));
+  try {
+    choose_efficiency(0.0, &bad, true, 0.8, warnings);
+    ADD_FAILURE() << "a named ex01 with an impossible efficiency was used";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("found 1122.6")) << "the refusal shows the value found";
+  }
+}
+
+TEST(UpstreamResult, AFailedRunIsPassedOverUnlessNamedByItsPath) {
+  test::TempDir root("upstream-failed");
+  const fs::path good = write_ex01(root.path(), false, 0.62, "2026-12-16T10:00:00Z");
+  const fs::path failed = write_ex01(root.path(), false, 0.0, "", RunStatus::failed);  // now: the newest
+  const UpstreamResult read = read_upstream_result(failed);
+  EXPECT_EQ(read.input.status, "failed");
+  EXPECT_TRUE(read.unfinished());
+  EXPECT_EQ(read.summary["provenance"]["status_reason"], "end of input while asking for: Mass in place (Enter)");
+  EXPECT_EQ(find_upstream_result(root.path(), "ex01_reducer_efficiency", {})->summary_path, good);
+  EXPECT_EQ(find_upstream_result(root.path(), "ex01_reducer_efficiency", UpstreamChoice::parse("bench"))->summary_path,
+            good);
+  // Named by its path it is what the person asked for: found (the run built on it is
+  // then suspect: cli test ex05 --from, lab/upstream_input.cpp).
+  EXPECT_EQ(find_upstream_result(root.path(), "ex01_reducer_efficiency", UpstreamChoice::parse(failed.string()))
+                ->summary_path,
+            failed);
 }

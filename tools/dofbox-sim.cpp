@@ -33,6 +33,7 @@
 #include "dofbox/base/clock.hpp"
 #include "dofbox/base/errors.hpp"
 #include "dofbox/base/interrupt.hpp"
+#include "dofbox/base/strict_number.hpp"
 #include "dofbox/base/version.hpp"
 #include "dofbox/lab/cli_checks.hpp"
 #include "dofbox/module/module_parameters.hpp"
@@ -91,16 +92,11 @@ constexpr PhysicalRange kObstacleRange{"obstacle angle", -180.0, 180.0, "deg"};
 constexpr PhysicalRange kPushRange{"force at the rod end", -50.0, 50.0, "N"};
 
 double parse_number(const std::string& text, const PhysicalRange& range) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+  const StrictNumber number = parse_strict_number(text);
+  if (!number.ok()) {
+    throw RangeError(fmt::format("'{}' is {} ({} in {})", text, number.problem, range.what, range.unit));
   }
-  if (used != text.size() || text.empty() || !std::isfinite(value)) {
-    throw RangeError(fmt::format("'{}' is not a number ({} in {})", text, range.what, range.unit));
-  }
+  const double value = number.value;
   if (value < range.min || value > range.max) {
     throw RangeError(fmt::format("{} {} {} is outside {} .. {} {}", range.what, text, range.unit, range.min,
                                  range.max, range.unit));
@@ -190,7 +186,19 @@ class Controller {
   std::string dispatch_robot(const std::vector<std::string>& w) {
     const std::string& cmd = w[0];
     RobotBench& robot = *target_.robot;
-    if (cmd == "help") return "ok commands (robot): robot | time | modules | quit";
+    if (cmd == "help") return "ok commands (robot): robot | modes | time | modules | quit";
+    if (cmd == "modes") {
+      // Ground truth without a bus transaction: reading it does not feed a watchdog.
+      expect_args(w, 1, "modes");
+      std::string out = "ok modes";
+      robot.with_world([&](RobotWorld&, std::vector<ModuleJointDrive*>& drives) {
+        for (std::size_t i = 0; i < drives.size() && i < robot.robot().modules.size(); ++i) {
+          out += fmt::format(" 0x{:02X} {}", robot.robot().modules[i].i2c_address,
+                             static_cast<int>(drives[i]->firmware().mode()));
+        }
+      });
+      return out;
+    }
     if (cmd == "quit") return "ok bye";
     if (cmd == "time") return fmt::format("ok time {:.6f} s", robot.clock().now_s());
     if (cmd == "modules") {
@@ -204,7 +212,7 @@ class Controller {
       robot.with_world([&](RobotWorld& world, std::vector<ModuleJointDrive*>&) { com = world.centre_of_mass_m(); });
       return fmt::format("ok robot centre_of_mass {:.6f} {:.6f} {:.6f} m", com.x(), com.y(), com.z());
     }
-    throw Error(fmt::format("'{}' is not available with --robot (commands: robot, time, modules, quit)", cmd));
+    throw Error(fmt::format("'{}' is not available with --robot (commands: robot, modes, time, modules, quit)", cmd));
   }
 
   std::string dispatch(const std::vector<std::string>& w) {
@@ -213,7 +221,18 @@ class Controller {
     SimulatedBench& bench = *target_.bench;
     if (cmd == "help") {
       return "ok commands: inertia ADDR KG_M2 | bar ADDR NM|off | obstacle ADDR DEG|off | push ADDR NEWTON | "
-             "angle ADDR | reset ADDR | time | modules | stats | quit";
+             "angle ADDR | reset ADDR | modes | time | modules | stats | quit";
+    }
+    if (cmd == "modes") {
+      // Ground truth without a bus transaction: reading it does not feed a watchdog.
+      expect_args(w, 1, "modes");
+      std::string out = "ok modes";
+      for (auto a : bench.addresses()) {
+        int mode = 0;
+        bench.with_module(a, [&](SimulatedModule& m) { mode = static_cast<int>(m.firmware().mode()); });
+        out += fmt::format(" 0x{:02X} {}", a, mode);
+      }
+      return out;
     }
     if (cmd == "quit") return "ok bye";
     if (cmd == "time") {
@@ -304,30 +323,59 @@ class Controller {
   const PtyDeviceHost& host_;
 };
 
-// A connection of the control channel (stdin or a socket client): bytes in, lines out.
+// The control channel's limits. A command is a few words: a longer line is refused
+// (not echoed back). A client that does not read its replies is dropped once this many
+// bytes wait for it, so that it can neither hold the channel nor grow this process.
+constexpr std::size_t kMaxControlLine = 4096;
+constexpr std::size_t kMaxUnreadReplies = 64 * 1024;
+
+// A connection of the control channel (stdin or a socket client), served on its own:
+// non-blocking, its own input buffer and its own queue of replies, so that a silent
+// client or one that does not read cannot hold up another.
 struct ControlPeer {
   int fd{-1};
   int out_fd{-1};
-  std::string pending;
+  std::string pending;   // bytes of the line being received
+  bool discarding{false};  // inside a line already refused for its length
+  std::string outbox;    // replies not yet taken by the client
   bool is_stdin{false};
+  bool input_ended{false};  // end of input: closed once its replies are taken
+  bool closing{false};   // an error, or too many unread replies: closed now
 };
 
-void send_line(int fd, const std::string& line) {
-  std::string s = line + "\n";
-  const char* p = s.data();
-  std::size_t left = s.size();
-  while (left > 0) {
-    const ssize_t n = ::send(fd, p, left, MSG_NOSIGNAL);
-    if (n < 0 && errno == ENOTSOCK) {
-      const ssize_t m = ::write(fd, p, left);
-      if (m <= 0) return;
-      p += m;
-      left -= static_cast<std::size_t>(m);
+// Queues one reply; a socket peer whose unread replies exceed the bound is dropped.
+void queue_reply(ControlPeer& p, const std::string& line) {
+  if (p.is_stdin) {
+    // Standard output is the person's terminal or a log: written as before, blocking.
+    std::string s = line + "\n";
+    for (std::size_t done = 0; done < s.size();) {
+      const ssize_t n = ::write(p.out_fd, s.data() + done, s.size() - done);
+      if (n <= 0) return;
+      done += static_cast<std::size_t>(n);
+    }
+    return;
+  }
+  p.outbox += line;
+  p.outbox += '\n';
+  if (p.outbox.size() > kMaxUnreadReplies) {
+    fmt::print(stderr, "dofbox-sim: control client dropped: {} bytes of replies unread\n", p.outbox.size());
+    p.outbox.clear();
+    p.closing = true;
+  }
+}
+
+// Sends what the socket takes now, without waiting.
+void flush_replies(ControlPeer& p) {
+  while (!p.outbox.empty()) {
+    const ssize_t n = ::send(p.fd, p.outbox.data(), p.outbox.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n > 0) {
+      p.outbox.erase(0, static_cast<std::size_t>(n));
       continue;
     }
-    if (n <= 0) return;
-    p += n;
-    left -= static_cast<std::size_t>(n);
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return;
+    p.closing = true;  // the client went away
+    p.outbox.clear();
+    return;
   }
 }
 
@@ -338,11 +386,11 @@ int open_control_socket(const std::string& path) {
   }
   std::error_code ec;
   if (fs::is_socket(fs::symlink_status(path, ec))) fs::remove(path, ec);  // stale socket of a killed run
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
   if (fd < 0) throw Error(fmt::format("socket: {}", std::strerror(errno)));
   addr.sun_family = AF_UNIX;
   std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 4) != 0) {
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, SOMAXCONN) != 0) {
     const int e = errno;
     ::close(fd);
     throw Error(fmt::format("--control {}: {}", path, std::strerror(e)));
@@ -404,9 +452,36 @@ int serve(const SimOptions& o) {
 
   Controller controller(target, host);
   std::vector<ControlPeer> peers;
-  if (o.stdin_commands) peers.push_back(ControlPeer{STDIN_FILENO, STDOUT_FILENO, {}, true});
+  if (o.stdin_commands) peers.push_back(ControlPeer{STDIN_FILENO, STDOUT_FILENO, {}, false, {}, true, false, false});
   bool quit = false;
   int status = 0;
+  // Runs the complete lines of a peer's input; refuses an over-long line once.
+  auto take_lines = [&](ControlPeer& p) {
+    for (std::size_t nl; (nl = p.pending.find('\n')) != std::string::npos;) {
+      if (p.discarding) {
+        p.discarding = false;
+        p.pending.erase(0, nl + 1);
+        continue;
+      }
+      std::string line = p.pending.substr(0, nl);
+      p.pending.erase(0, nl + 1);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.size() > kMaxControlLine) {
+        queue_reply(p, fmt::format("error: command line of {} bytes refused (at most {})", line.size(),
+                                   kMaxControlLine));
+        continue;
+      }
+      const CommandResult r = controller.run(line);
+      queue_reply(p, r.reply);
+      if (p.is_stdin) std::fflush(stdout);
+      quit = quit || r.quit;
+    }
+    if (!p.discarding && p.pending.size() > kMaxControlLine) {
+      queue_reply(p, fmt::format("error: command line longer than {} bytes refused", kMaxControlLine));
+      p.discarding = true;
+    }
+    if (p.discarding) p.pending.clear();
+  };
   while (!quit && !interrupt_requested()) {
     if (host.hung_up()) {
       fmt::print(stderr, "dofbox-sim: the line was hung up (hang-up fault after {} frames); exiting\n",
@@ -414,7 +489,9 @@ int serve(const SimOptions& o) {
       break;
     }
     std::vector<pollfd> fds;
-    for (const auto& p : peers) fds.push_back({p.fd, POLLIN, 0});
+    for (const auto& p : peers) {
+      fds.push_back({p.fd, static_cast<short>((p.input_ended ? 0 : POLLIN) | (p.outbox.empty() ? 0 : POLLOUT)), 0});
+    }
     if (listen_fd >= 0) fds.push_back({listen_fd, POLLIN, 0});
     const int rc = ::poll(fds.data(), fds.size(), 100);
     // Keep the modules near the present while idle, so one late transaction never has
@@ -426,35 +503,38 @@ int serve(const SimOptions& o) {
       status = 1;
       break;
     }
-    if (listen_fd >= 0 && (fds.back().revents & POLLIN)) {
-      const int client = ::accept4(listen_fd, nullptr, nullptr, SOCK_CLOEXEC);
-      if (client >= 0) peers.push_back(ControlPeer{client, client, {}, false});
-    }
-    std::vector<std::size_t> closed;
-    for (std::size_t i = 0; i < peers.size() && i < fds.size(); ++i) {
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+    const std::size_t served = peers.size();
+    for (std::size_t i = 0; i < served; ++i) {
       ControlPeer& p = peers[i];
-      char buf[1024];
+      if (fds[i].revents & (POLLOUT | POLLERR)) flush_replies(p);
+      if ((fds[i].revents & POLLHUP) && p.input_ended) p.closing = true;
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR)) || p.closing) continue;
+      char buf[4096];
       const ssize_t n = ::read(p.fd, buf, sizeof buf);
-      if (n <= 0) {
-        if (n < 0 && errno == EINTR) continue;
-        closed.push_back(i);  // EOF on stdin: keep serving the port
+      if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
+      if (n == 0) {
+        p.input_ended = true;  // EOF on stdin: keep serving the port
+        continue;
+      }
+      if (n < 0) {
+        p.closing = true;
         continue;
       }
       p.pending.append(buf, static_cast<std::size_t>(n));
-      for (std::size_t nl; (nl = p.pending.find('\n')) != std::string::npos;) {
-        std::string line = p.pending.substr(0, nl);
-        p.pending.erase(0, nl + 1);
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        const CommandResult r = controller.run(line);
-        send_line(p.out_fd, r.reply);
-        if (p.is_stdin) std::fflush(stdout);
-        quit = quit || r.quit;
+      take_lines(p);
+      flush_replies(p);
+    }
+    if (listen_fd >= 0 && (fds.back().revents & POLLIN)) {
+      for (;;) {
+        const int client = ::accept4(listen_fd, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
+        if (client < 0) break;
+        peers.push_back(ControlPeer{client, client, {}, false, {}, false, false, false});
       }
     }
-    for (auto it = closed.rbegin(); it != closed.rend(); ++it) {
-      if (!peers[*it].is_stdin) ::close(peers[*it].fd);
-      peers.erase(peers.begin() + static_cast<long>(*it));
+    for (std::size_t i = peers.size(); i-- > 0;) {
+      if (!peers[i].closing && !(peers[i].input_ended && peers[i].outbox.empty())) continue;
+      if (!peers[i].is_stdin) ::close(peers[i].fd);
+      peers.erase(peers.begin() + static_cast<long>(i));
     }
   }
   for (const auto& p : peers) {

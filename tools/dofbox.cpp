@@ -28,12 +28,14 @@
 #include "dofbox/bus/i2c_address.hpp"
 #include "dofbox/bus/i2c_dev_transport.hpp"
 #include "dofbox/base/errors.hpp"
+#include "dofbox/base/strict_number.hpp"
 #include "dofbox/base/version.hpp"
 #include "dofbox/lab/cli_checks.hpp"
 #include "dofbox/module/fixed_point_pid.hpp"
 #include "dofbox/base/interrupt.hpp"
 #include "dofbox/bus/module_bus.hpp"
 #include "dofbox/bus/module_commands.hpp"
+#include "dofbox/bus/wire_time.hpp"
 #include "dofbox/module/module_parameters.hpp"
 #include "dofbox/module/register_map.hpp"
 
@@ -61,16 +63,10 @@ constexpr double kDefaultWatchdogMs = 500.0;
 
 /// "30deg", "0.5 rad", "-20", "250ms", "100mA": the SI value for register `r`.
 double parse_si_value(const RegisterInfo& r, const std::string& text) {
-  std::size_t used = 0;
-  double number = 0.0;
-  try {
-    number = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || !std::isfinite(number)) {
-    throw RangeError(fmt::format("{}: '{}' is not a number", r.name, text));
-  }
+  const std::size_t used = decimal_number_length(text);
+  const StrictNumber parsed = parse_strict_number(used == 0 ? text : text.substr(0, used));
+  if (!parsed.ok()) throw RangeError(fmt::format("{}: '{}' is {}", r.name, text, parsed.problem));
+  const double number = parsed.value;
   std::string unit = text.substr(used);
   while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
   if (unit.empty() || unit == r.unit) return number;
@@ -158,9 +154,9 @@ class Session {
   void arm_watchdog(std::uint8_t a, bool enables_motor) {
     if (!g_.watchdog_ms && !enables_motor) return;
     const double ms = g_.watchdog_ms.value_or(kDefaultWatchdogMs);
-    const RegisterInfo& w = map().at("watchdog_ms");
+    const RegisterInfo& w = map().at("watchdog_timeout");
     const std::int64_t raw = w.from_si(ms / 1000.0);
-    bus().set_raw(a, "watchdog_ms", raw);
+    bus().set_raw(a, "watchdog_timeout", raw);
     if (raw == 0) {
       fmt::print("module 0x{:02X}: watchdog off (--watchdog-ms 0): the motor runs until told otherwise\n", a);
     } else {
@@ -281,12 +277,26 @@ int cmd_monitor(Session& s, double rate_hz, long count) {
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   const double period = 1.0 / rate_hz;
   Clock& clock = s.bench().clock();
+  // Refreshes are paced by deadlines (start + i period), not by a sleep after each, so
+  // the bus time does not add to the period; what the bus cannot deliver shows as the
+  // achieved rate, and a warning names the wire time per refresh.
+  const double start_s = clock.now_s();
+  const double i2c_per_refresh_s = static_cast<double>(reads.size()) * i2c_time_s(i2c_read_bits(2));
+  double bus_s = 0.0;
+  bool warned = false;
   for (long i = 0; count <= 0 || i < count; ++i) {
     check_interrupt();
+    const double refresh_s = clock.now_s();
     const auto values = s.bus().cycle({}, reads);
+    bus_s += clock.now_s() - refresh_s;
+    // Refreshes begun per second so far (the first one is the start).
+    const double elapsed_s = refresh_s - start_s;
+    const double achieved_hz = i > 0 && elapsed_s > 0.0 ? static_cast<double>(i) / elapsed_s : rate_hz;
+    const double bus_per_refresh_s = bus_s / static_cast<double>(i + 1);
     std::string out;
     if (tty) out += "\x1b[H\x1b[J";
-    out += fmt::format("t = {:.3f} s   {}   ({} Hz{}, Ctrl-C to stop)\n", clock.now_s(), s.where(), rate_hz,
+    out += fmt::format("t = {:.3f} s   {}   ({} Hz requested, {:.1f} Hz achieved{}, Ctrl-C to stop)\n",
+                       clock.now_s(), s.where(), rate_hz, achieved_hz,
                        count > 0 ? fmt::format(", {}/{}", i + 1, count) : "");
     out += fmt::format("{:<6} {:>12} {:>12} {:>10} {:>6}\n", "module", "encoder/deg", "pot/deg", "current/A", "pwm");
     for (std::size_t m = 0; m < found.size(); ++m) {
@@ -296,8 +306,20 @@ int cmd_monitor(Session& s, double rate_hz, long count) {
     }
     std::fputs(out.c_str(), stdout);
     std::fflush(stdout);
+    // Judged once a second of refreshes is in: one slow start is no trend.
+    if (!warned && i >= 5 && elapsed_s >= 1.0 && achieved_hz < 0.9 * rate_hz) {
+      warned = true;
+      fmt::print(stderr,
+                 "dofbox monitor: warning: {:.1f} Hz achieved of {} Hz requested: each refresh reads {} registers "
+                 "of {} module(s), {:.1f} ms on the bus per refresh ({:.1f} ms of it I2C at 100 kHz), so at most "
+                 "about {:.0f} Hz; ask for less (--rate) or fewer modules\n",
+                 achieved_hz, rate_hz, reads.size(), found.size(), bus_per_refresh_s * 1e3, i2c_per_refresh_s * 1e3,
+                 bus_per_refresh_s > 0.0 ? 1.0 / bus_per_refresh_s : rate_hz);
+    }
     if (count > 0 && i + 1 >= count) break;
-    clock.sleep_for(period);
+    const double next_s = start_s + static_cast<double>(i + 1) * period;
+    const double now_s = clock.now_s();
+    if (next_s > now_s) clock.sleep_for(next_s - now_s);
     if (s.bench().simulated() && tty) WallClock().sleep_for(period);  // readable live view
   }
   return 0;
@@ -400,7 +422,7 @@ int main(int argc, char** argv) {
       ->check(integer_in_range(0, 10))
       ->capture_default_str();
   app.add_flag("--force", g.force_port, "use the port even when another program holds it open (prints a warning)");
-  const RegisterInfo& watchdog = RegisterMap::shipped().at("watchdog_ms");
+  const RegisterInfo& watchdog = RegisterMap::shipped().at("watchdog_timeout");
   app.add_option("--watchdog-ms", g.watchdog_ms,
                  "arm the module watchdog (ms, 0 = off); default 500 for commands that enable a motor")
       ->check(in_range(1e3 * watchdog.to_si(watchdog.min), 1e3 * watchdog.to_si(watchdog.max), "ms"));
@@ -466,7 +488,7 @@ int main(int argc, char** argv) {
       map.at("KD").check_raw(gains_args.kd);
       map.at("KdDivPos").check_raw(gains_args.kd_div);
     }
-    if (g.watchdog_ms) (void)map.at("watchdog_ms").from_si(*g.watchdog_ms / 1000.0);
+    if (g.watchdog_ms) (void)map.at("watchdog_timeout").from_si(*g.watchdog_ms / 1000.0);
   } catch (const Error& e) {
     fmt::print(stderr, "dofbox: error: {}\n", e.what());
     return kExitBadInput;

@@ -90,7 +90,7 @@ int run(const Options& o) {
   if (!plan.empty()) {
     // A plan keeps the bus busy, so arm each module's watchdog: should this program
     // die, every motor stops 0.5 s later. (Not at the keyboard: the prompt is silent.)
-    for (std::uint8_t joint : joints) bench.bus().set(joint, "watchdog_ms", kWatchdog_s);
+    for (std::uint8_t joint : joints) bench.bus().set(joint, "watchdog_timeout", kWatchdog_s);
   }
   streamer.program_joints();                       // position control, robot joint gains, at 0 rad
   const double x_start_m = simulated_centre_of_mass_x_m(bench);

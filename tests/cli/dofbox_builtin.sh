@@ -24,8 +24,8 @@ out=$("$D" set position_setpoint -0.5) || fail "set position_setpoint -0.5 (rad)
 expect_contains "$out" "read back raw -244" "set -0.5 rad"
 out=$("$D" set pwm_limit 100 --raw) || fail "set --raw"
 expect_contains "$out" "read back raw 100" "set pwm_limit --raw"
-out=$("$D" set watchdog_ms 250ms) || fail "set watchdog 250ms"
-expect_contains "$out" "read back raw 250 = 0.25 s" "set watchdog_ms 250ms"
+out=$("$D" set watchdog_timeout 250ms) || fail "set watchdog 250ms"
+expect_contains "$out" "read back raw 250 = 0.25 s" "set watchdog_timeout 250ms"
 
 # Out of range: non-zero exit, the limit named, nothing sent.
 if err=$("$D" set position_setpoint 100deg 2>&1); then fail "set position_setpoint 100deg succeeded"; fi

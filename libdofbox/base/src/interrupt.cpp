@@ -8,7 +8,12 @@ namespace {
 
 volatile std::sig_atomic_t signalled = 0;
 
-extern "C" void on_signal(int) { signalled = 1; }
+volatile std::sig_atomic_t signal_number = 0;
+
+extern "C" void on_signal(int number) {
+  signal_number = number;
+  signalled = 1;
+}
 
 }  // namespace
 
@@ -23,11 +28,21 @@ void install_interrupt_handlers() {
 
 bool interrupt_requested() { return signalled != 0; }
 
+const char* interrupt_reason() {
+  if (signalled == 0) return "";
+  if (signal_number == SIGINT) return "Ctrl-C (SIGINT)";
+  if (signal_number == SIGTERM) return "SIGTERM";
+  return "interrupt requested";
+}
+
 void check_interrupt() {
   if (interrupt_requested()) throw Interrupted();
 }
 
-void clear_interrupt() { signalled = 0; }
+void clear_interrupt() {
+  signalled = 0;
+  signal_number = 0;
+}
 
 void request_interrupt() { signalled = 1; }
 

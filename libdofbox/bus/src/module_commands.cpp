@@ -2,6 +2,10 @@
 
 namespace dofbox {
 
+void arm_watchdog(ModuleBus& bus, std::uint8_t address, double timeout_s) {
+  bus.set(address, "watchdog_timeout", timeout_s);
+}
+
 void set_mode(ModuleBus& bus, std::uint8_t address, ControlMode mode) {
   bus.set_raw(address, "mode", static_cast<std::int64_t>(mode));
 }

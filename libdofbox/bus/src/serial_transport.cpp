@@ -16,6 +16,7 @@
 #include <fmt/ranges.h>
 
 #ifndef _WIN32
+#include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
 #include <sys/file.h>
@@ -137,7 +138,20 @@ SerialTransport::SerialTransport(std::string port, SerialOptions options)
   }
 #endif
   boost::system::error_code ec;
+#ifndef _WIN32
+  // Opened here, close-on-exec from the start, and handed to Asio: Asio's own open()
+  // leaves the descriptor inheritable, and a child (ffmpeg, a plot script) would hold
+  // the port open after this program ended.
+  const int opened = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (opened < 0) {
+    ec.assign(errno, boost::system::system_category());
+  } else {
+    impl_->port.assign(opened, ec);
+    if (ec) ::close(opened);
+  }
+#else
   impl_->port.open(path, ec);
+#endif
   if (ec) {
     const int code = ec.default_error_condition().value();
 #ifdef _WIN32

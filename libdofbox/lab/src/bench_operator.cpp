@@ -11,6 +11,8 @@
 
 #include "dofbox/base/errors.hpp"
 #include "dofbox/base/interrupt.hpp"
+#include "dofbox/base/strict_number.hpp"
+#include "dofbox/lab/keep_alive.hpp"
 
 namespace dofbox {
 namespace {
@@ -28,6 +30,19 @@ double ruler_reading_sd_m(double resolution_m, double parallax_sd_m) {
 PersonOperator::PersonOperator(std::istream& in, std::ostream& out, bool assume_yes)
     : in_(in), out_(out), assume_yes_(assume_yes) {}
 
+void PersonOperator::set_keep_alive(std::function<void()> tick, double period_s) {
+  keep_alive_ = std::move(tick);
+  keep_alive_period_s_ = period_s;
+}
+
+bool PersonOperator::read_line(std::string& line) {
+  if (!keep_alive_) return static_cast<bool>(std::getline(in_, line));
+  KeepAlive keep_alive(keep_alive_, keep_alive_period_s_);
+  const bool read = static_cast<bool>(std::getline(in_, line));
+  keep_alive.stop();  // the bus is this thread's again; a bus error of a tick is thrown here
+  return read;
+}
+
 void PersonOperator::instruct(const std::string& text) { fmt::print(out_, "  * {}\n", text); out_.flush(); }
 
 void PersonOperator::wait_for_operator(const std::string& what) {
@@ -35,9 +50,9 @@ void PersonOperator::wait_for_operator(const std::string& what) {
   fmt::print(out_, "    {} -- press Enter when done: ", what);
   out_.flush();
   std::string line;
-  if (!std::getline(in_, line)) {
+  if (!read_line(line)) {
     check_interrupt();
-    throw Error("end of input while waiting for the operator");
+    throw Error(fmt::format("end of input while asking for: {} (Enter)", what));
   }
 }
 
@@ -83,17 +98,14 @@ double PersonOperator::ask_number(const std::string& question, const std::string
     fmt::print(out_, "    {} [{}]: ", question, unit);
     out_.flush();
     std::string line;
-    if (!std::getline(in_, line)) {
+    if (!read_line(line)) {
       check_interrupt();
-      throw Error(fmt::format("end of input while asking: {} [{}]", question, unit));
+      throw Error(fmt::format("end of input while asking for: {} [{}]", question, unit));
     }
-    try {
-      std::size_t used = 0;
-      const double value = std::stod(line, &used);
-      if (line.find_first_not_of(" \t\r", used) == std::string::npos && std::isfinite(value)) return value;
-    } catch (const std::exception&) {
-    }
-    fmt::print(out_, "    '{}' is not a number in {}; please type it again.\n", line, unit);
+    check_interrupt();
+    const StrictNumber number = parse_strict_number(trim_blanks(line));
+    if (number.ok()) return number.value;
+    fmt::print(out_, "    '{}' is {}; please type the number in {} again.\n", line, number.problem, unit);
   }
 }
 

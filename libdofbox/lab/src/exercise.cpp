@@ -12,8 +12,10 @@
 #include "dofbox/base/errors.hpp"
 #include "dofbox/base/install_paths.hpp"
 #include "dofbox/base/interrupt.hpp"
+#include "dofbox/base/strict_number.hpp"
 #include "dofbox/base/version.hpp"
 #include "dofbox/bus/i2c_address.hpp"
+#include "dofbox/bus/module_commands.hpp"
 #include "dofbox/lab/cli_checks.hpp"
 #include "dofbox/lab/simulated_operator.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
@@ -69,7 +71,7 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
             [](std::string& text) {
               const std::string problem = in_range(0.0, 100.0, "x real time")(text);
               if (!problem.empty()) return problem;
-              const double v = std::stod(text);
+              const double v = parse_strict_number(text).value;
               if (v > 0.0 && v < 0.05) return fmt::format("{} is neither 0 (unpaced) nor in 0.05 .. 100 x real time", text);
               return std::string();
             },
@@ -148,6 +150,7 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
       // A real bench: the poses come from the bus cycles (pose_sink()).
       bench_poses_ = std::make_unique<BenchPoses>(robot(), view_.get(), video_->recording());
     }
+    guard_motors();
     return;
   }
   modules_ = found;
@@ -161,6 +164,23 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
     }
   }
   fmt::print(out_, "modules found: {}; under test: {}\n", format_i2c_addresses(modules_), format_i2c_address(module_));
+  guard_motors();
+}
+
+void Exercise::guard_motors() {
+  // The simulated bench runs in simulated time and its operator never keeps a person
+  // waiting: nothing to guard there, and its transactions (hence its data) stay as they are.
+  auto* person = dynamic_cast<PersonOperator*>(operator_.get());
+  if (simulated() || person == nullptr) return;
+  for (std::uint8_t a : modules_) arm_watchdog(bus(), a, kBenchWatchdogTimeout_s);
+  // Five refreshes per watchdog time: one late or retried transaction does not trip it.
+  person->set_keep_alive(
+      [this] {
+        for (std::uint8_t a : modules_) bus().get_raw(a, "status");
+      },
+      kBenchWatchdogTimeout_s / 5.0);
+  fmt::print(out_, "watchdog: {:.0f} ms on {}: a motor stops when this program cannot reach it\n",
+             kBenchWatchdogTimeout_s * 1e3, format_i2c_addresses(modules_));
 }
 
 Exercise::~Exercise() { stop_motors(); }
@@ -288,6 +308,7 @@ ResultWriter& Exercise::open_results(std::vector<CsvColumn> columns, ParameterSe
   }
   if (video_) parameters.emplace("video", video_->status());
   writer_ = std::make_unique<ResultWriter>(*folder_, std::move(columns), std::move(parameters), provenance);
+  for (const auto& [name, reason] : suspect_marks_) writer_->plausibility().check(name, false, reason);
   fmt::print(out_, "results: {}\n", folder_->directory().string());
   return *writer_;
 }
@@ -295,6 +316,21 @@ ResultWriter& Exercise::open_results(std::vector<CsvColumn> columns, ParameterSe
 void Exercise::record_input(ProvenanceInput input) {
   if (writer_) writer_->summary().provenance.inputs.push_back(input);
   inputs_.push_back(std::move(input));
+}
+
+void Exercise::mark_suspect(std::string name, std::string reason) {
+  if (writer_) writer_->plausibility().check(name, false, reason);
+  suspect_marks_.emplace_back(std::move(name), std::move(reason));
+}
+
+void Exercise::end_results(RunStatus status, const std::string& reason) noexcept {
+  if (!writer_ || writer_->finished()) return;
+  try {
+    writer_->finish(status, reason);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("{}: could not write summary.json / data.mat ({}); data.csv holds the rows\n", name_,
+                             e.what());
+  }
 }
 
 ResultWriter& Exercise::results() {
@@ -318,7 +354,13 @@ void Exercise::wait(double duration_s) {
     const double slice = std::min(left, keep_alive_period_s);
     clock().sleep_for(slice);
     left -= slice;
-    if (left > 0.0) bus().get_raw(module_, "status");
+    if (left > 0.0) {
+      if (simulated()) {
+        bus().get_raw(module_, "status");
+      } else {
+        for (std::uint8_t a : modules_) bus().get_raw(a, "status");
+      }
+    }
   }
   check_interrupt();
 }
@@ -392,13 +434,19 @@ int run_exercise(ExerciseCli& cli, int argc, char** argv, const std::function<vo
     }
     return 0;
   } catch (const Interrupted& e) {
-    if (exercise) exercise->stop_motors();
-    if (exercise) exercise->finish_video();
+    if (exercise) {
+      exercise->stop_motors();
+      exercise->end_results(RunStatus::interrupted, interrupt_reason());
+      exercise->finish_video();
+    }
     std::cerr << "\n" << e.what() << "\n";
     return 130;
   } catch (const std::exception& e) {
-    if (exercise) exercise->stop_motors();
-    if (exercise) exercise->finish_video();
+    if (exercise) {
+      exercise->stop_motors();
+      exercise->end_results(RunStatus::failed, e.what());
+      exercise->finish_video();
+    }
     std::cerr << "\n" << cli.name() << ": error: " << e.what() << "\n";
     return 1;
   }

@@ -1,5 +1,7 @@
 #include "dofbox/lab/gait_streaming.hpp"
 
+#include "dofbox/base/strict_number.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -42,16 +44,12 @@ std::vector<GaitSegment> parse_gait_plan(std::string_view plan, double period_s)
     else if (what == "backward") segment.command = GaitCommand::backwards;
     else if (what == "stop") segment.command = GaitCommand::stop;
     else throw Error(fmt::format("gait plan item '{}': unknown '{}' (forward, backward, stop)", item, what));
-    double count = NAN;
-    std::size_t used = 0;
-    try {
-      count = std::stod(count_text, &used);
-    } catch (const std::exception&) {
-      used = 0;
+    const StrictNumber number = parse_strict_number(count_text);
+    if (!number.ok()) {
+      throw Error(fmt::format("gait plan item '{}': count '{}' is {} (a number >= 0)", item, count_text, number.problem));
     }
-    if (used == 0 || used != count_text.size() || !std::isfinite(count) || count < 0.0) {
-      throw Error(fmt::format("gait plan item '{}': count '{}' is not a number >= 0", item, count_text));
-    }
+    const double count = number.value;
+    if (count < 0.0) throw Error(fmt::format("gait plan item '{}': count '{}' is not a number >= 0", item, count_text));
     segment.duration_s = segment.command == GaitCommand::stop ? count : count * period_s;
     out.push_back(segment);
   }

@@ -11,6 +11,17 @@
 
 namespace dofbox {
 namespace fs = std::filesystem;
+namespace {
+
+std::string text_at_status_reason(const nlohmann::json& summary) {
+  if (summary.is_object() && summary.contains("provenance") && summary["provenance"].is_object() &&
+      summary["provenance"].contains("status_reason") && summary["provenance"]["status_reason"].is_string()) {
+    return summary["provenance"]["status_reason"].get<std::string>();
+  }
+  return {};
+}
+
+}  // namespace
 
 CLI::Validator upstream_from_check() {
   return CLI::Validator(
@@ -54,10 +65,17 @@ std::optional<UpstreamResult> upstream_input(Exercise& ex, std::string_view upst
     std::cerr << fmt::format("warning: {} is suspect (its plausibility checks failed); see its summary.json\n",
                              found->summary_path.string());
   }
-  if (found->interrupted()) {
-    std::cerr << fmt::format("warning: {} is an interrupted run\n", found->summary_path.string());
-  }
   ex.record_input(found->input);
+  if (found->unfinished()) {
+    // Only a run named by its path gets here (the searches pass unfinished runs over):
+    // the person chose it, so it is used, and what is built on it is marked.
+    std::string reason = fmt::format("input {} is a run whose status is {}", found->summary_path.string(),
+                                     found->input.status);
+    const std::string why = text_at_status_reason(found->summary);
+    if (!why.empty()) reason += fmt::format(" ({})", why);
+    std::cerr << fmt::format("warning: {}; this run will be suspect\n", reason);
+    ex.mark_suspect("upstream_status", reason);
+  }
   return found;
 }
 
@@ -66,13 +84,20 @@ EfficiencyChoice choose_efficiency(double option, const UpstreamResult* ex01, bo
   if (option > 0.0) return {option, "--efficiency"};
   if (ex01 != nullptr) {
     const nlohmann::json& j = ex01->summary;
-    if (j.contains("results") && j["results"].contains("efficiency") &&
-        j["results"]["efficiency"].contains("value") && j["results"]["efficiency"]["value"].is_number()) {
-      const double v = j["results"]["efficiency"]["value"].get<double>();
-      if (v > 0.0 && v <= 1.0) return {v, ex01->summary_path.string()};
+    std::string found = "no such entry";
+    if (j.contains("results") && j["results"].is_object() && j["results"].contains("efficiency")) {
+      const nlohmann::json& e = j["results"]["efficiency"];
+      if (e.is_object() && e.contains("value") && e["value"].is_number()) {
+        const double v = e["value"].get<double>();
+        if (v > 0.0 && v <= 1.0) return {v, ex01->summary_path.string()};
+        found = fmt::format("{}", v);
+      } else {
+        found = (e.is_object() && e.contains("value") ? e["value"] : e).dump();
+        if (found.size() > 60) found = found.substr(0, 57) + "...";
+      }
     }
-    const std::string why =
-        fmt::format("{} has no usable results.efficiency (a number in (0, 1])", ex01->summary_path.string());
+    const std::string why = fmt::format("{} has no usable results.efficiency (found {}; a number in (0, 1])",
+                                        ex01->summary_path.string(), found);
     if (explicit_choice) throw Error(why);
     warnings << "warning: " << why << "; using the nominal\n";
   }

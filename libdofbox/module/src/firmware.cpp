@@ -15,7 +15,7 @@ constexpr std::array<std::string_view, 25> register_names = {
     "device_id", "firmware_version", "status", "mode", "position_setpoint", "speed_setpoint",
     "pwm_setpoint", "encoder_position", "potentiometer", "speed", "motor_current", "applied_pwm",
     "KP", "KpDivPos", "KdDivPos", "KD", "KI", "KiDivPos", "pwm_limit", "position_min",
-    "position_max", "integral_limit", "watchdog_ms", "encoder_zero", "tick_counter"};
+    "position_max", "integral_limit", "watchdog_timeout", "encoder_zero", "tick_counter"};
 
 constexpr std::int32_t pwm_min = -128;  // handout 5.4.1.1
 constexpr std::int32_t pwm_max = 127;

@@ -15,7 +15,7 @@ void configure_tracking_gains(const ProtocolContext& context, std::uint8_t m) {
   set_mode(bus, m, ControlMode::off);
   program_gains(bus, m, kTrackingGains);
   bus.set_raw(m, "pwm_limit", kFullPwmLimit);
-  bus.set_raw(m, "watchdog_ms", 1000);  // stops the motor if this program dies
+  arm_watchdog(bus, m, kBenchWatchdogTimeout_s);  // stops the motor if this program dies
 }
 
 BreakAway measure_break_away(const ProtocolContext& context, std::uint8_t m, int direction,

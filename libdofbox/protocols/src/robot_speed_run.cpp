@@ -134,17 +134,35 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
     r.backward_lateral_drift_m = b.lateral_out;
     r.backward_heading_change_deg = b.heading_change_out_rad * 180.0 / M_PI;
   } else {
-    // At the bench: the same streaming, distances and times typed by the student.
+    // At the bench: the same streaming, distances and times typed by the student. Each
+    // reading goes into the summary as it is typed and each row into data.csv before the
+    // next question (header comment: the bench rows), so a run that ends early - Ctrl-C,
+    // end of input, a bus error, kill -9 - keeps what was measured.
     BenchOperator& op = ex.bench_operator();
     streamer.program_joints();
+    const double t0 = clock.now_s();
     auto play = [&](GaitCommand command, double periods) { streamer.run({command, periods * T}); };
+    auto row = [&](double run, double time_s, double periods, double x_m, double y_m, double heading_rad) {
+      results.append({run, time_s, periods, x_m, NAN, y_m, heading_rad});
+    };
+    auto typed = [&](const char* name, const std::string& question, const char* unit, double si_per_unit,
+                     const char* si_unit) {
+      const double v = op.ask_number(question, unit) * si_per_unit;
+      results.set_result(name, v, si_unit);
+      return v;
+    };
+    constexpr double kDegToRad = M_PI / 180.0;
     op.instruct("Put the robot on the floor, a tape along its path; mark the rear of the robot.");
     op.wait_for_operator("start: one period to get going (not measured)");
     play(GaitCommand::forwards, 1.0);
+    double along = 0.0;
     for (int i = 0; i < repetitions; ++i) {
       op.wait_for_operator(fmt::format("repetition {}: ready", i + 1));
       play(GaitCommand::forwards, 1.0);
       rep.push_back(op.ask_number(fmt::format("repetition {}: distance moved (one period) [cm]", i + 1), "cm") * 1e-2);
+      along += rep.back();
+      results.set_result("repetition_distances", rep, "m");
+      row(kBenchRepetitionsRun, clock.now_s() - t0, static_cast<double>(i + 1), along, NAN, NAN);
     }
     double c = 0.0;
     for (double d : rep) r.distance_measured_m.push_back(c += d);
@@ -152,26 +170,39 @@ RobotSpeedResult run_robot_speed(Exercise& ex, const RobotSpeedProtocol& protoco
     const int n = m > 0 ? static_cast<int>(std::ceil(target / m)) : 20;
     op.wait_for_operator("forward speed run: mark the start");
     play(GaitCommand::forwards, n);
-    r.forward_distance_m = op.ask_number("distance moved forwards [cm]", "cm") * 1e-2;
-    r.forward_time_s = op.ask_number("time taken on the stopwatch [s]", "s");
+    r.forward_distance_m = typed("forward_distance", "distance moved forwards [cm]", "cm", 1e-2, "m");
+    r.forward_time_s = typed("forward_time", "time taken on the stopwatch [s]", "s", 1.0, "s");
     r.forward_speed_m_per_s = r.forward_distance_m / r.forward_time_s;
-    r.forward_lateral_drift_m =
-        op.ask_number("sideways offset from the tape at the end, + to the robot's left [cm]", "cm") * 1e-2;
-    r.forward_heading_change_deg = op.ask_number("turn of the robot against the tape, + to its left [deg]", "deg");
+    r.forward_lateral_drift_m = typed("forward_lateral_drift",
+                                      "sideways offset from the tape at the end, + to the robot's left [cm]", "cm",
+                                      1e-2, "m");
+    r.forward_heading_change_deg = typed("forward_heading_change",
+                                         "turn of the robot against the tape, + to its left [deg]", "deg", 1.0, "deg");
+    row(0, r.forward_time_s, n, r.forward_distance_m, r.forward_lateral_drift_m,
+        r.forward_heading_change_deg * kDegToRad);
     op.wait_for_operator("backward speed run: mark the start");
     play(GaitCommand::backwards, n);
     r.backward_distance_m = -op.ask_number("distance moved backwards [cm, positive]", "cm") * 1e-2;
-    r.backward_time_s = op.ask_number("time taken on the stopwatch [s]", "s");
+    results.set_result("backward_distance", r.backward_distance_m, "m");
+    r.backward_time_s = typed("backward_time", "time taken on the stopwatch [s]", "s", 1.0, "s");
     r.backward_speed_m_per_s = r.backward_distance_m / r.backward_time_s;
-    r.backward_lateral_drift_m =
-        op.ask_number("sideways offset from the tape at the end, + to the robot's left [cm]", "cm") * 1e-2;
-    r.backward_heading_change_deg = op.ask_number("turn of the robot against the tape, + to its left [deg]", "deg");
+    r.backward_lateral_drift_m = typed("backward_lateral_drift",
+                                       "sideways offset from the tape at the end, + to the robot's left [cm]", "cm",
+                                       1e-2, "m");
+    r.backward_heading_change_deg = typed("backward_heading_change",
+                                          "turn of the robot against the tape, + to its left [deg]", "deg", 1.0,
+                                          "deg");
+    row(1, r.backward_time_s, n, r.backward_distance_m, r.backward_lateral_drift_m,
+        r.backward_heading_change_deg * kDegToRad);
     op.wait_for_operator("back and forth: mark the start");
     play(GaitCommand::forwards, n);
     play(GaitCommand::backwards, n);
-    const double path = op.ask_number("path length travelled out and back [cm]", "cm") * 1e-2;
-    r.round_trip_speed_m_per_s = path / op.ask_number("time taken on the stopwatch [s]", "s");
-    r.round_trip_return_m = op.ask_number("distance from the start at the end, + forwards [cm]", "cm") * 1e-2;
+    const double path = typed("round_trip_path", "path length travelled out and back [cm]", "cm", 1e-2, "m");
+    const double round_trip_time_s = typed("round_trip_time", "time taken on the stopwatch [s]", "s", 1.0, "s");
+    r.round_trip_speed_m_per_s = path / round_trip_time_s;
+    r.round_trip_return_m =
+        typed("round_trip_return", "distance from the start at the end, + forwards [cm]", "cm", 1e-2, "m");
+    row(2, round_trip_time_s, 2.0 * n, r.round_trip_return_m, NAN, NAN);
   }
 
   const SampleStatistics steps = describe(rep);

@@ -18,7 +18,8 @@ ResultWriter::ResultWriter(const ResultFolder& folder, std::vector<CsvColumn> co
     require_valid_result_name(name, "parameter");
   }
   for (const CsvColumn& column : summary_.columns) {
-    for (const char* reserved : {"parameters", "units", "exercise", "bench", "status", "date", "result_status", "suspect_reasons"}) {
+    for (const char* reserved : {"parameters", "units", "exercise", "bench", "status", "status_reason", "date",
+                                 "result_status", "suspect_reasons"}) {
       if (column.header() == reserved) {
         throw Error(fmt::format("column '{}' of '{}' clashes with the data.mat variable of that "
                                 "name: rename it",
@@ -31,7 +32,7 @@ ResultWriter::ResultWriter(const ResultFolder& folder, std::vector<CsvColumn> co
 ResultWriter::~ResultWriter() {
   if (finished_) return;
   try {
-    finish(RunStatus::interrupted);
+    finish(RunStatus::interrupted, "the program ended before its results were finished");
   } catch (...) {
     // The rows are already in data.csv; nothing more can be done while unwinding.
   }
@@ -45,11 +46,12 @@ void ResultWriter::set_result(std::string name, std::vector<double> values, std:
   summary_.set_result(std::move(name), std::move(values), std::move(unit));
 }
 
-void ResultWriter::finish(RunStatus status) {
+void ResultWriter::finish(RunStatus status, std::string reason) {
   if (finished_) throw Error(fmt::format("results in '{}' already finished", mat_path_.string()));
   finished_ = true;
   log_.sync();
   summary_.provenance.status = status;
+  summary_.provenance.status_reason = status == RunStatus::complete ? std::string() : std::move(reason);
   if (summary_.provenance.date_utc.empty()) summary_.provenance.date_utc = iso8601_utc_now();
 
   MatWriter mat = mat_;
@@ -64,6 +66,7 @@ void ResultWriter::finish(RunStatus status) {
   mat.add_string("exercise", summary_.exercise);
   mat.add_string("bench", summary_.provenance.bench);
   mat.add_string("status", std::string(to_string(status)));
+  if (!summary_.provenance.status_reason.empty()) mat.add_string("status_reason", summary_.provenance.status_reason);
   mat.add_string("date", summary_.provenance.date_utc);
   mat.add_string("result_status", summary_.status());
   mat.add_string("suspect_reasons", fmt::format("{}", fmt::join(summary_.plausibility.reasons(), "\n")));

@@ -23,7 +23,15 @@ nlohmann::json number(double value) {
 }  // namespace
 
 std::string_view to_string(RunStatus status) {
-  return status == RunStatus::complete ? "complete" : "interrupted";
+  switch (status) {
+    case RunStatus::complete:
+      return "complete";
+    case RunStatus::interrupted:
+      return "interrupted";
+    case RunStatus::failed:
+      return "failed";
+  }
+  return "failed";
 }
 
 void Summary::set_result(std::string name, double value, std::string unit) {
@@ -36,7 +44,7 @@ void Summary::set_result(std::string name, std::vector<double> values, std::stri
 }
 
 std::string Summary::status() const {
-  if (provenance.status == RunStatus::interrupted) return "interrupted";
+  if (provenance.status != RunStatus::complete) return std::string(to_string(provenance.status));
   return std::string(result_status(plausibility));
 }
 
@@ -84,6 +92,7 @@ nlohmann::json to_json(const Summary& summary) {
       {"status", std::string(to_string(p.status))},
       {"command_line", p.command_line},
   };
+  if (!p.status_reason.empty()) provenance["status_reason"] = p.status_reason;
   if (!p.inputs.empty()) {
     nlohmann::json inputs = nlohmann::json::array();
     for (const ProvenanceInput& input : p.inputs) {

@@ -43,7 +43,8 @@ UpstreamResult read_upstream_result(const fs::path& summary_path) {
   r.input.date_utc = text_at(r.summary, "provenance", "date");
   r.input.status = text_at(r.summary, "status");
   if (r.input.status.empty()) {
-    r.input.status = text_at(r.summary, "provenance", "status") == "interrupted" ? "interrupted" : "ok";
+    const std::string run = text_at(r.summary, "provenance", "status");
+    r.input.status = run == "interrupted" || run == "failed" ? run : "ok";
   }
   return r;
 }
@@ -89,7 +90,7 @@ std::optional<UpstreamResult> find_upstream_result(const fs::path& root, std::st
   }
   std::optional<UpstreamResult> best;
   for (UpstreamResult& r : list_exercise_runs(root, exercise)) {
-    if (r.interrupted()) continue;
+    if (r.unfinished()) continue;
     if (choice.source == UpstreamSource::bench && !r.bench()) continue;
     if (choice.source == UpstreamSource::simulated && r.bench()) continue;
     // ISO 8601 UTC strings of one format order as the times; a tie goes to the bench.

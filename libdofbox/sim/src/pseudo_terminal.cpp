@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include <fcntl.h>
-#include <pty.h>
+#include <stdlib.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -18,24 +18,41 @@ namespace dofbox {
 
 #ifndef _WIN32
 PseudoTerminal::PseudoTerminal() {
-  int master = -1;
-  int slave = -1;
+  // posix_openpt with O_CLOEXEC rather than openpty(): no moment in which a child
+  // started by another thread (the video's ffmpeg) could inherit either end.
+  auto fail = [](const char* what) {
+    throw TransportError(BusLocation{"pty", {}, {}}, fmt::format("{} failed: {}", what, std::strerror(errno)));
+  };
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (master < 0) fail("posix_openpt");
   char name[256] = {};
+  if (::grantpt(master) != 0 || ::unlockpt(master) != 0 || ::ptsname_r(master, name, sizeof name) != 0) {
+    const int e = errno;
+    ::close(master);
+    errno = e;
+    fail("grantpt/unlockpt/ptsname");
+  }
+  // Raw 115200 on both ends; the slave is opened once to set its line discipline.
+  const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (slave < 0) {
+    const int e = errno;
+    ::close(master);
+    errno = e;
+    fail("opening the pty's slave");
+  }
   termios tio{};
-  ::cfmakeraw(&tio);
-  tio.c_cflag |= CLOCAL | CREAD;
-  ::cfsetispeed(&tio, B115200);
-  ::cfsetospeed(&tio, B115200);
-  if (::openpty(&master, &slave, name, &tio, nullptr) != 0) {
-    throw TransportError(BusLocation{"pty", {}, {}},
-                         fmt::format("openpty failed: {}", std::strerror(errno)));
+  if (::tcgetattr(slave, &tio) == 0) {
+    ::cfmakeraw(&tio);
+    tio.c_cflag |= CLOCAL | CREAD;
+    ::cfsetispeed(&tio, B115200);
+    ::cfsetospeed(&tio, B115200);
+    ::tcsetattr(slave, TCSANOW, &tio);
   }
   termios master_tio{};
   if (::tcgetattr(master, &master_tio) == 0) {
     ::cfmakeraw(&master_tio);
     ::tcsetattr(master, TCSANOW, &master_tio);
   }
-  ::fcntl(master, F_SETFD, FD_CLOEXEC);
   ::close(slave);
   master_fd_ = master;
   slave_path_ = name;

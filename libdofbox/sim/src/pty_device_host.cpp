@@ -35,7 +35,7 @@ PtyDeviceHost::PtyDeviceHost(const TranslatorCodec& codec, I2cTarget& target, Fa
                              PtyDeviceHostOptions options)
     : port_(pty_.slave_path()), options_(options), device_(codec, target, faults, options.device) {
   int fds[2];
-  if (::pipe(fds) != 0) {
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
     throw TransportError(BusLocation{port_, {}, {}},
                          fmt::format("pipe failed: {}", std::strerror(errno)));
   }

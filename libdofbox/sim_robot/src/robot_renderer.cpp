@@ -26,7 +26,7 @@ void write_png(const std::filesystem::path& path, const RgbImage& image) {
                             image.rgb.size()));
   }
   const std::filesystem::path tmp = path.string() + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  std::FILE* f = std::fopen(tmp.c_str(), "wbe");
   if (f == nullptr) throw Error(fmt::format("write_png: cannot open {}: {}", tmp.string(), std::strerror(errno)));
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -51,7 +51,7 @@ void write_png(const std::filesystem::path& path, const RgbImage& image) {
 }
 
 RgbImage read_png(const std::filesystem::path& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
+  std::FILE* f = std::fopen(path.c_str(), "rbe");
   if (f == nullptr) throw Error(fmt::format("read_png: cannot open {}: {}", path.string(), std::strerror(errno)));
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;

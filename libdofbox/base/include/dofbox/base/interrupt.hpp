@@ -17,6 +17,9 @@ class Interrupted : public Error {
 void install_interrupt_handlers();
 /// Whether a signal arrived.
 bool interrupt_requested();
+/// What arrived, for a result's status reason: "Ctrl-C (SIGINT)", "SIGTERM", or
+/// "interrupt requested" (request_interrupt()); "" when nothing did.
+const char* interrupt_reason();
 /// Throws Interrupted when a signal arrived.
 void check_interrupt();
 /// Clears the flag (tests).

@@ -26,6 +26,16 @@ inline constexpr PidGains kRobotJointGains{24, 2, 96, 2, 0, 0};
 /// pwm_limit's full range (data/registers.toml: max = reset = 128).
 inline constexpr std::int64_t kFullPwmLimit = 128;
 
+/// The watchdog a program at a bench arms on every module it drives: a motor goes off
+/// (mode 0) this long after the last bus transaction reached its module, so a program
+/// that dies (kill -9, a crash, a closed terminal) leaves no motor running. Long enough
+/// for the slowest transaction with its retries, short enough that a held joint does not
+/// go on pushing for long.
+inline constexpr double kBenchWatchdogTimeout_s = 0.5;
+
+/// Writes `watchdog_timeout` [s] (0 disables the watchdog).
+void arm_watchdog(ModuleBus& bus, std::uint8_t address, double timeout_s);
+
 /// Writes the `mode` register.
 void set_mode(ModuleBus& bus, std::uint8_t address, ControlMode mode);
 

@@ -5,6 +5,7 @@
 // operator does, acting on the simulated modules and measuring with a ruler's
 // resolution (SimulatedOperator). Exercises call the same methods either way.
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -78,11 +79,21 @@ class PersonOperator final : public BenchOperator {
   /// The ruler at the bench: 1 mm graduations read to the half (0.5 mm), unless the
   /// program was told otherwise.
   void set_ruler_resolution_m(double resolution_m) { ruler_resolution_m_ = resolution_m; }
-  /// Re-asks on unparsable input; throws Error at end of input (the data so far is
-  /// kept by the caller's result writer).
+  /// Re-asks on unparsable input; throws Error at end of input ("end of input while
+  /// asking for ...": the data so far is kept by the caller's result writer).
   double ask_number(const std::string& question, const std::string& unit) override;
 
+  /// While a prompt waits for the person, `tick` runs every `period_s` on a thread of
+  /// its own (lab/keep_alive.hpp: it refreshes the module watchdogs of enabled motors).
+  /// An error of a tick is thrown when the prompt returns.
+  void set_keep_alive(std::function<void()> tick, double period_s);
+
  private:
+  /// One line of input, the keep-alive running meanwhile; false at end of input.
+  bool read_line(std::string& line);
+
+  std::function<void()> keep_alive_;
+  double keep_alive_period_s_{0.1};
   std::istream& in_;
   std::ostream& out_;
   bool assume_yes_;

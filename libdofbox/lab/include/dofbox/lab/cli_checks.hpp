@@ -17,6 +17,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "dofbox/base/strict_number.hpp"
+
 #include "dofbox/bus/i2c_address.hpp"
 
 namespace dofbox {
@@ -39,14 +41,9 @@ inline CLI::Validator in_range(double lo, double hi, const std::string& unit = "
   const std::string range = cli_detail::number_text(lo) + " .. " + cli_detail::number_text(hi) + cli_detail::unit_suffix(unit);
   return CLI::Validator(
       [lo, hi, range](std::string& text) {
-        std::size_t used = 0;
-        double v = 0.0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size() || !std::isfinite(v)) return fmt::format("'{}' is not a number ({})", text, range);
+        const StrictNumber number = parse_strict_number(text);
+        if (!number.ok()) return fmt::format("'{}' is {} ({})", text, number.problem, range);
+        const double v = number.value;
         if (v < lo || v > hi) return fmt::format("{} is outside {}", text, range);
         return std::string();
       },

@@ -2,8 +2,15 @@
 // The one lifecycle of every exercise program (ex01-ex11): its command line, opening
 // the bench it needs (a module bench, a robot, or none), the operator (a person or the
 // simulated one), numbered instructions, a progress bar, the result folder, and the
-// safe ending: on Ctrl-C or an error every motor is turned off and what was measured
-// is kept (status "interrupted").
+// safe ending: on Ctrl-C, SIGTERM or an error (end of input at a prompt, a bus error)
+// every motor is turned off and what was measured is kept (data.csv row by row;
+// summary.json status "interrupted" or "failed", with the reason).
+//
+// At a bench (--port) the watchdog of every module the run drives is armed
+// (kBenchWatchdogTimeout_s, bus/module_commands.hpp) and kept fed while the program
+// lives: by the bus traffic of a measurement, by wait()'s reads, and at a prompt by a
+// keep-alive thread (lab/keep_alive.hpp). A program killed at any point (kill -9)
+// leaves every motor off one watchdog time later.
 //
 // Options, wherever they mean something:
 //   every program      --out --seed --yes --quick --version --help
@@ -169,6 +176,15 @@ class Exercise {
   /// provenance's inputs by open_results() (and after it, into the open writer's).
   void record_input(ProvenanceInput input);
 
+  /// Marks this run's results suspect for a reason that is no plausibility check of its
+  /// own (an input that is an unfinished run, named by --from PATH): a failed check
+  /// `name` with `reason` in summary.json, now or when the results are opened.
+  void mark_suspect(std::string name, std::string reason);
+
+  /// Ends the results (if open and not finished) as interrupted or failed with
+  /// `reason`; errors are printed, not thrown. Called by run_exercise.
+  void end_results(RunStatus status, const std::string& reason) noexcept;
+
   /// Opens the result folder and data.csv. Call once.
   ResultWriter& open_results(std::vector<CsvColumn> columns, ParameterSet parameters);
   bool has_results() const { return writer_ != nullptr; }
@@ -177,8 +193,8 @@ class Exercise {
   const ResultFolder& folder() const;
 
   /// Waits `duration_s` on the bench's clock (simulated time on the simulated bench),
-  /// checking for Ctrl-C; reads a module every 50 ms meanwhile so that its watchdog
-  /// does not stop the motor during a long wait.
+  /// checking for Ctrl-C; reads a module every 50 ms meanwhile (at a bench every module
+  /// the run drives) so that its watchdog does not stop the motor during a long wait.
   void wait(double duration_s);
 
   /// Turns every motor this run drives off (best effort); no-op without a bench.
@@ -206,7 +222,10 @@ class Exercise {
   std::unique_ptr<ExerciseVideo> video_;  // after bench_ and view_: ends first
   ExerciseView* ensure_view();            // opens the view with --view; else nullptr
   std::vector<ProvenanceInput> inputs_;
+  std::vector<std::pair<std::string, std::string>> suspect_marks_;  // name, reason
   bool tty_{false};
+  /// At a bench: arms the watchdogs of modules_ and the prompt's keep-alive.
+  void guard_motors();
 };
 
 /// The commands that draw the figures of `exercise`'s run in `run_folder`: the Python

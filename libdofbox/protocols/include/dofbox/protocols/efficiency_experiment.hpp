@@ -37,8 +37,8 @@ struct BreakAway {
 /// measures. Kp = 4 PWM/count tracks slowly against 0.5 N m.
 inline constexpr PidGains kTrackingGains{4, 0, 0, 0, 0, 0};
 
-/// Mode off, kTrackingGains, the full PWM range and a 1 s watchdog (stops the motor if
-/// the program dies) on module `address`.
+/// Mode off, kTrackingGains, the full PWM range and the bench watchdog
+/// (kBenchWatchdogTimeout_s: stops the motor if the program dies) on module `address`.
 void configure_tracking_gains(const ProtocolContext& context, std::uint8_t address);
 
 /// One break-away measurement (the module must be unloaded). Throws Error if the

@@ -28,6 +28,15 @@
 // since the run's first counted period, periods (a row with the whole number at the
 // end of every period), true x (along the walking direction) and odometry x relative to
 // the run's start, true y (lateral, + to the robot's left), heading change [rad].
+//
+// data.csv at a bench: one row per measurement, written before the next question, so
+// that a run ended early keeps every reading typed so far: run 3 (kBenchRepetitionsRun)
+// one row per repetition (time on the bench's clock since the first, periods 1..N, true
+// x the tape's distances summed); runs 0 and 1 the speed runs (time the stopwatch's,
+// periods, true x the distance, true y the sideways offset, heading change the turn);
+// run 2 back and forth (time, periods out and back, true x the distance from the start
+// at the end). odometry x is empty (NaN) at a bench. Every typed value also goes into
+// summary.json's results as it is typed (round_trip_path, round_trip_time included).
 #include <vector>
 
 #include "dofbox/lab/exercise.hpp"
@@ -37,6 +46,8 @@ namespace dofbox {
 
 /// Repetitions whose sd exceeds this fraction of their mean are not one gait's step.
 inline constexpr double kStepSdFractionMax = 0.25;
+/// data.csv's `run` of the repetitions at a bench (0, 1, 2: the speed runs).
+inline constexpr double kBenchRepetitionsRun = 3;
 /// A run that turns the robot by more than this is not "moving over one dimension".
 inline constexpr double kHeadingChangeMax_deg = 5.0;
 

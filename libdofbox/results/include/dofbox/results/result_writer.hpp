@@ -11,8 +11,9 @@
 //
 // data.mat holds every CSV column as an n x 1 variable named by its header, the
 // struct `parameters`, the struct `units` (column header -> unit) and the strings
-// `exercise`, `bench`, `status` (complete / interrupted), `date`, `result_status`
-// (ok / suspect / interrupted) and `suspect_reasons` (one reason per line);
+// `exercise`, `bench`, `status` (complete / interrupted / failed), `status_reason`, `date`,
+// `result_status` (ok / suspect / interrupted / failed) and `suspect_reasons` (one
+// reason per line);
 // extra variables via mat().
 #include <filesystem>
 #include <initializer_list>
@@ -54,9 +55,10 @@ class ResultWriter {
   /// The plausibility checks of this run's results (written by finish()).
   Plausibility& plausibility() { return summary_.plausibility; }
 
-  /// Writes data.mat then summary.json, both atomically, with `status`.
+  /// Writes data.mat then summary.json, both atomically, with `status` and, for an
+  /// interrupted or failed run, `reason` (what stopped it: "Ctrl-C (SIGINT)", the error).
   /// Throws Error; calling it twice is an error.
-  void finish(RunStatus status);
+  void finish(RunStatus status, std::string reason = {});
   bool finished() const { return finished_; }
 
  private:

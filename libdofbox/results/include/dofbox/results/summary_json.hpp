@@ -11,8 +11,9 @@
 //                     "status": "complete", "command_line": ["ex01", "--simulated"],
 //                     "inputs": [ { "exercise": "ex01_reducer_efficiency", "path": "...",
 //                                   "bench": "/dev/ttyUSB0", "date": "...", "status": "ok" } ] },
-//     "status": "ok",            // "ok", "suspect" (a plausibility check failed) or
-//                                // "interrupted" (provenance.status); see plausibility.hpp
+//     "status": "ok",            // "ok", "suspect" (a plausibility check failed),
+//                                // "interrupted" or "failed" (provenance.status, its
+//                                // reason in provenance.status_reason); plausibility.hpp
 //     "checks": [ { "name": "efficiency", "passed": true, "detail": "..." } ],
 //     "suspect_reasons": [ "..." ] }
 //
@@ -35,8 +36,10 @@
 
 namespace dofbox {
 
-/// Whether the run measured everything it meant to.
-enum class RunStatus { complete, interrupted };
+/// Whether the run measured everything it meant to: complete; interrupted (Ctrl-C,
+/// SIGTERM); failed (an error: end of input at a prompt, a bus error, ...). An
+/// interrupted or failed run keeps what it measured; Provenance::status_reason says why.
+enum class RunStatus { complete, interrupted, failed };
 
 std::string_view to_string(RunStatus status);
 
@@ -46,7 +49,7 @@ struct ProvenanceInput {
   std::string path{};      ///< the summary.json read
   std::string bench{};     ///< its provenance.bench ("simulated" or the port)
   std::string date_utc{};  ///< its provenance.date
-  std::string status{};    ///< its status ("ok", "suspect", "interrupted")
+  std::string status{};    ///< its status ("ok", "suspect", "interrupted", "failed")
 };
 
 /// Where the data came from and how to reproduce it.
@@ -56,6 +59,7 @@ struct Provenance {
   std::vector<std::string> command_line{};    ///< argv of the program.
   std::string date_utc{};                     ///< ISO 8601 UTC; "" = now, at writing.
   RunStatus status{RunStatus::complete};
+  std::string status_reason{};                ///< Why a run is interrupted or failed ("" if complete).
   std::vector<ProvenanceInput> inputs{};      ///< Earlier results used, if any.
 };
 
@@ -73,7 +77,8 @@ struct Summary {
   Provenance provenance{};
   Plausibility plausibility{};                             ///< checks of the results
 
-  /// "interrupted" if the run was, else result_status(plausibility) ("ok" / "suspect").
+  /// "interrupted" / "failed" if the run was, else result_status(plausibility) ("ok" /
+  /// "suspect").
   std::string status() const;
 
   /// Adds (or replaces) a scalar result; throws Error for an invalid name.

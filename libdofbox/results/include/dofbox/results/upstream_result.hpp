@@ -8,9 +8,10 @@
 //
 // By default the NEWEST run is used, bench or simulated, compared by provenance.date
 // (a tie goes to the bench run: the student's own measurement); a run whose status is
-// "interrupted" is passed over (it lacks its results). `bench` / `simulated` restrict
-// the choice; a path names one summary.json (or a run folder holding one) and must
-// exist and be a summary of that exercise.
+// "interrupted" or "failed" is passed over (it lacks results). `bench` / `simulated`
+// restrict the choice; a path names one summary.json (or a run folder holding one) and
+// must exist and be a summary of that exercise; an unfinished run named so is used, and
+// the run built on it is suspect (lab/upstream_input.hpp).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -42,10 +43,13 @@ struct UpstreamResult {
   bool bench() const { return input.bench != "simulated"; }
   bool suspect() const { return input.status == "suspect"; }
   bool interrupted() const { return input.status == "interrupted"; }
+  bool failed() const { return input.status == "failed"; }
+  /// Interrupted or failed: it lacks some of its results.
+  bool unfinished() const { return interrupted() || failed(); }
 };
 
 /// Reads one summary.json as an UpstreamResult (status: the top-level "status", else
-/// provenance.status mapped to "ok"/"interrupted"). Throws Error naming the file.
+/// provenance.status mapped to "ok" / "interrupted" / "failed"). Throws Error naming the file.
 UpstreamResult read_upstream_result(const std::filesystem::path& summary_path);
 
 /// Every run of `exercise` under `results_root` with a readable summary.json: the
