@@ -42,7 +42,7 @@ TEST(StrictNumber, AnythingElseIsNotANumber) {
   }
   EXPECT_THAT(parse_strict_number("inf").problem, HasSubstr("not finite"));
   EXPECT_THAT(parse_strict_number("-NaN").problem, HasSubstr("not finite"));
-  EXPECT_THAT(parse_strict_number("1.5cm").problem, HasSubstr("after the number"));
+  EXPECT_EQ(parse_strict_number("1.5cm").problem, "not a number");
 }
 
 TEST(StrictNumber, ANumberBeforeAUnitHasItsLength) {

@@ -63,8 +63,12 @@ constexpr double kDefaultWatchdogMs = 500.0;
 
 /// "30deg", "0.5 rad", "-20", "250ms", "100mA": the SI value for register `r`.
 double parse_si_value(const RegisterInfo& r, const std::string& text) {
-  const std::size_t used = decimal_number_length(text);
-  const StrictNumber parsed = parse_strict_number(used == 0 ? text : text.substr(0, used));
+  // The number before the unit; a text that is no number at all (hex among them) is
+  // refused with the whole text's reason.
+  const StrictNumber whole = parse_strict_number(text);
+  const std::size_t used = whole.ok() ? text.size() : decimal_number_length(text);
+  const bool hex = text.find_first_of("xX") != std::string::npos && text.find_first_of("xX") <= 2;
+  const StrictNumber parsed = whole.ok() || used == 0 || hex ? whole : parse_strict_number(text.substr(0, used));
   if (!parsed.ok()) throw RangeError(fmt::format("{}: '{}' is {}", r.name, text, parsed.problem));
   const double number = parsed.value;
   std::string unit = text.substr(used);

@@ -167,6 +167,8 @@ def one(scenario, control_path, out_root, exercise, program):
         if len(along) != len(expect) or any(not math.isclose(a, e, rel_tol=1e-9) for a, e in zip(along, expect)):
             raise SystemExit(f"{exercise} {scenario}: repetition rows {along}, typed {typed} (cm)")
     motors_on = sum(1 for v in before.values() if v != 0)
+    if os.environ.get("BENCH_FAULTS_VERBOSE"):
+        print(f"  modes at the prompt: {before}")
     print(f"{exercise} {kind}@{at} (at a prompt for {what}, {motors_on} of {len(before)} motors on): "
           f"{0 if rows_after is None else len(rows_after)} rows kept, {status}")
     return motors_on
@@ -176,6 +178,9 @@ def main():
     control_path, out_root, exercise, scenarios = sys.argv[1:5]
     program = sys.argv[sys.argv.index("--") + 1:]
     on = [one(s, control_path, out_root, exercise, program) for s in scenarios.split(",")]
+    # Each robot prompt holds the joints (position mode): a motor must have been on there
+    # for the watchdog to be tested. (Not all six: on a loaded machine a module's watchdog
+    # may have stopped its motor before the prompt - the safe side.)
     if exercise in ("ex10_robot_speed", "ex11_max_mass") and not all(on):
         raise SystemExit(f"{exercise}: a prompt had no motor on ({on}): the watchdog was not tested there")
 

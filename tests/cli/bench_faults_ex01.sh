@@ -7,7 +7,7 @@ set -euo pipefail
 source "$(dirname "$0")/sim_helpers.bash" "$1" "$2"
 start_sim --speed 2 --no-pace --seed 4
 py="$("$SRC/scripts/python_with_matplotlib.sh")"
-# Prompt 1: before any measurement; prompt 2: after the first load's sweep.
-"$py" "$SRC/tests/cli/bench_faults.py" "$tmp/ctl" "$tmp/out" ex01_reducer_efficiency kill@1,kill@2,int@2,eof@2 -- \
+# Prompt 1: before any measurement; 2: after the static friction; 3: after the first load sweep.
+"$py" "$SRC/tests/cli/bench_faults.py" "$tmp/ctl" "$tmp/out" ex01_reducer_efficiency kill@1,kill@3,int@3,eof@2 -- \
   "$BIN/ex01_reducer_efficiency" --port "$tmp/bench" --quick || fail "ex01 bench faults"
 echo "ex01 bench faults: ok"

@@ -74,7 +74,7 @@ StrictNumber parse_strict_number(std::string_view text) {
     return r;
   }
   if (used != text.size()) {
-    r.problem = "not a number (unexpected characters after the number)";
+    r.problem = "not a number";
     return r;
   }
   // from_chars does not accept a leading '+'.

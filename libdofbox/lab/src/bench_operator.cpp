@@ -105,7 +105,7 @@ double PersonOperator::ask_number(const std::string& question, const std::string
     check_interrupt();
     const StrictNumber number = parse_strict_number(trim_blanks(line));
     if (number.ok()) return number.value;
-    fmt::print(out_, "    '{}' is {}; please type the number in {} again.\n", line, number.problem, unit);
+    fmt::print(out_, "    '{}' is {} in {}; please type it again.\n", line, number.problem, unit);
   }
 }
 

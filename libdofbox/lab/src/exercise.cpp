@@ -355,7 +355,8 @@ void Exercise::wait(double duration_s) {
     clock().sleep_for(slice);
     left -= slice;
     if (left > 0.0) {
-      if (simulated()) {
+      // A robot at a bench holds every joint: each module's watchdog needs the read.
+      if (simulated() || kind_ != ExerciseBench::robot) {
         bus().get_raw(module_, "status");
       } else {
         for (std::uint8_t a : modules_) bus().get_raw(a, "status");

@@ -193,8 +193,8 @@ class Exercise {
   const ResultFolder& folder() const;
 
   /// Waits `duration_s` on the bench's clock (simulated time on the simulated bench),
-  /// checking for Ctrl-C; reads a module every 50 ms meanwhile (at a bench every module
-  /// the run drives) so that its watchdog does not stop the motor during a long wait.
+  /// checking for Ctrl-C; reads the module under test every 50 ms meanwhile (a robot at a
+  /// bench: each of its modules) so that a watchdog does not stop a motor in a long wait.
   void wait(double duration_s);
 
   /// Turns every motor this run drives off (best effort); no-op without a bench.
