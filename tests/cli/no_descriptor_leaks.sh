@@ -13,7 +13,9 @@ real_ffmpeg=$(command -v ffmpeg) || { echo "no ffmpeg: nothing to check"; exit 0
 mkdir -p "$tmp/fakebin"
 cat > "$tmp/fakebin/ffmpeg" <<SH
 #!/bin/sh
-for f in /proc/\$\$/fd/*; do n=\${f##*/}; [ "\$n" -gt 2 ] && echo "\$n \$(readlink "\$f")"; done >> "$tmp/fds.log"
+# ls runs in a child: the shell's own descriptors stay as ffmpeg got them (a redirected
+# loop would make the shell save its stdout on a descriptor of its own).
+ls -l /proc/\$\$/fd | awk '\$9 > 2 { print \$9, \$11 }' >> "$tmp/fds.log"
 echo "--" >> "$tmp/fds.log"
 exec "$real_ffmpeg" "\$@"
 SH
