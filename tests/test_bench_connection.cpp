@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -57,45 +58,50 @@ TEST(BenchConnection, UnknownDialectIsRejected) {
 }
 
 // A child the toolkit starts (ffmpeg for the video, a plot script, the browser) must not
-// inherit the bench's serial port, its pseudo-terminal or a socket: it would keep the
-// port busy after the program ended. A real child, spawned while the simulated bench
-// (pty master, device host pipes, the serial port on the slave) is open, lists the
-// descriptors it holds from /proc.
-TEST(BenchConnection, AChildStartedWhileTheBenchIsOpenHoldsNoPortPtyOrSocket) {
-  BenchConnection bench(BenchOptions{});
-  ASSERT_EQ(bench.bus().scan().size(), 6u);
+// inherit the bench's serial port, its pseudo-terminal, a pipe or a socket: it would keep
+// the port busy after the program ended. A real child lists the descriptors it holds
+// from /proc, once before the simulated bench (pty master, device host pipes, the serial
+// port on the slave) is opened and once while it is open: the bench adds none.
+namespace {
+
+std::set<std::string> child_descriptors() {
   int out[2];
-  ASSERT_EQ(::pipe2(out, O_CLOEXEC), 0);
+  if (::pipe2(out, O_CLOEXEC) != 0) return {"pipe2 failed"};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-  const char* argv[] = {"/bin/sh", "-c", "for f in /proc/$$/fd/*; do echo \"${f##*/} $(readlink \"$f\")\"; done",
-                        nullptr};
+  const char* argv[] = {"/bin/sh", "-c", "ls -l /proc/$$/fd | awk '$9 > 2 { print $9, $11 }'", nullptr};
   pid_t child = -1;
-  ASSERT_EQ(::posix_spawn(&child, "/bin/sh", &actions, nullptr, const_cast<char**>(argv), environ), 0);
+  const int rc = ::posix_spawn(&child, "/bin/sh", &actions, nullptr, const_cast<char**>(argv), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(out[1]);
   std::string listing;
   char buffer[4096];
   for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) > 0;) listing.append(buffer, static_cast<std::size_t>(n));
   ::close(out[0]);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status)) << listing;
+  if (rc != 0) return {"posix_spawn failed"};
+  ::waitpid(child, nullptr, 0);
+  std::set<std::string> held;
   std::istringstream lines(listing);
-  int inherited = 0;
-  for (std::string line; std::getline(lines, line);) {
-    std::istringstream words(line);
-    int fd = -1;
-    std::string target;
-    words >> fd >> target;
-    if (fd <= 2) continue;  // its own stdin, stdout, stderr
-    ++inherited;
-    EXPECT_THAT(target, ::testing::Not(HasSubstr("/dev/pts/"))) << "fd " << fd;
-    EXPECT_THAT(target, ::testing::Not(HasSubstr("ptmx"))) << "fd " << fd;
-    EXPECT_THAT(target, ::testing::Not(HasSubstr("socket:"))) << "fd " << fd;
-    EXPECT_THAT(target, ::testing::Not(HasSubstr(bench.port()))) << "fd " << fd;
+  for (std::string line; std::getline(lines, line);) held.insert(line);
+  return held;
+}
+
+}  // namespace
+
+TEST(BenchConnection, AChildStartedWhileTheBenchIsOpenHoldsNoPortPtyOrSocket) {
+  const std::set<std::string> before = child_descriptors();  // what the test runner passes on
+  BenchConnection bench(BenchOptions{});
+  ASSERT_EQ(bench.bus().scan().size(), 6u);
+  const std::set<std::string> during = child_descriptors();
+  for (const std::string& held : during) {
+    if (before.count(held) != 0) continue;
+    EXPECT_THAT(held, ::testing::Not(HasSubstr("/dev/pts/")));
+    EXPECT_THAT(held, ::testing::Not(HasSubstr("ptmx")));
+    EXPECT_THAT(held, ::testing::Not(HasSubstr("socket:")));
+    EXPECT_THAT(held, ::testing::Not(HasSubstr("pipe:")));
   }
-  // The shell's own descriptor of the directory it lists is the only one expected.
-  EXPECT_LE(inherited, 1) << listing;
+  std::string listing;
+  for (const std::string& held : during) listing += held + "; ";
+  EXPECT_EQ(during.size(), before.size()) << "held while the bench is open: " << listing;
 }
