@@ -20,7 +20,13 @@ namespace {
 
 double result(const nlohmann::json& j, const char* key) {
   if (!j.contains("results") || !j["results"].contains(key)) throw Error(fmt::format("ex05 summary: no result '{}'", key));
-  return j["results"][key]["value"].get<double>();
+  const nlohmann::json& entry = j["results"][key];
+  if (!entry.is_object() || !entry.contains("value") || !entry["value"].is_number()) {
+    std::string found = (entry.is_object() && entry.contains("value") ? entry["value"] : entry).dump();
+    if (found.size() > 60) found = found.substr(0, 57) + "...";
+    throw Error(fmt::format("ex05 summary: result '{}' is not a number (found {})", key, found));
+  }
+  return entry["value"].get<double>();
 }
 
 }  // namespace
