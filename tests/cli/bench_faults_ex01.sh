@@ -10,4 +10,5 @@ py="$("$SRC/scripts/python_with_matplotlib.sh")"
 # Prompt 1: before any measurement; 2: after the static friction; 3: after the first load sweep.
 "$py" "$SRC/tests/cli/bench_faults.py" "$tmp/ctl" "$tmp/out" ex01_reducer_efficiency kill@1,kill@3,int@3,eof@2 -- \
   "$BIN/ex01_reducer_efficiency" --port "$tmp/bench" --quick || fail "ex01 bench faults"
+stop_sim
 echo "ex01 bench faults: ok"

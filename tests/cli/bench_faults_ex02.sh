@@ -10,4 +10,5 @@ start_sim --speed 2 --no-pace --seed 4
 py="$("$SRC/scripts/python_with_matplotlib.sh")"
 "$py" "$SRC/tests/cli/bench_faults.py" "$tmp/ctl" "$tmp/out" ex02_backlash kill@1,kill@4,int@5,eof@8 -- \
   "$BIN/ex02_backlash" --port "$tmp/bench" --quick || fail "ex02 bench faults"
+stop_sim
 echo "ex02 bench faults: ok"

@@ -10,4 +10,5 @@ source "$(dirname "$0")/bench_faults_robot.bash" "$1" "$2"
 # 4 repetition 2 ready (Enter), 5 its distance [cm].
 "$py" "$SRC/tests/cli/bench_faults.py" "$tmp/ctl" "$tmp/out" ex10_robot_speed kill@1,kill@3,kill@4,int@5,eof@5 -- \
   "$BIN/ex10_robot_speed" "${robot_args[@]}" || fail "ex10 bench faults"
+stop_sim
 echo "ex10 bench faults: ok"

@@ -95,4 +95,5 @@ for cmd, want in (("push 0x10 0x1p3", "hexadecimal"), ("push 0x10 1e-400", "unde
 print("numbers: hex floats refused, underflow and overflow named")
 silent.close()
 PY
+stop_sim
 echo "dofbox-sim control clients: ok"

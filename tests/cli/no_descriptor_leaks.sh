@@ -38,4 +38,5 @@ if grep -E '/dev/pts/|ptmx|socket:|'"$tmp/bench" "$tmp/fds.log"; then
   fail "ffmpeg inherited the above descriptors of the toolkit"
 fi
 echo "ffmpeg started $starts times (bench and simulated), holding only: $(grep -v '^--$' "$tmp/fds.log" | sort -u | tr '\n' ';')"
+stop_sim
 echo "no descriptor leaks: ok"
