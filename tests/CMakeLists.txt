@@ -15,6 +15,11 @@ foreach(script ${DOFBOX_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
   # A check that cannot run here exits 77 (tests/cli/skips.bash): skipped, not passed.
   set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77)
+  # The bench fault suite: programs stopped at their prompts against dofbox-sim
+  # (ctest -L bench-faults).
+  if(name MATCHES "^bench_faults_")
+    set_tests_properties(cli.${name} PROPERTIES LABELS bench-faults)
+  endif()
 endforeach()
 
 # The components' direction is enforced by the build (docs/architecture.md): this
