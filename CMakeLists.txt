@@ -69,6 +69,13 @@ include(GNUInstallDirs)
 add_subdirectory(libdofbox)
 add_subdirectory(tools)
 add_subdirectory(exercises)
+# The exercise-9 template students copy (docs/writing-your-own-program.md), built here so
+# that the tests run it as a student's program (build/bin/student_gait); its own
+# CMakeLists.txt builds it against the installed package.
+option(DOFBOX_BUILD_EXAMPLES "Build examples/student_gait into build/bin" ${PROJECT_IS_TOP_LEVEL})
+if(DOFBOX_BUILD_EXAMPLES)
+  add_subdirectory(examples/student_gait)
+endif()
 
 # The installable package (docs/writing-your-own-program.md): headers, static
 # libraries and exercises/tools come from their folders' install rules; here the data

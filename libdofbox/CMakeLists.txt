@@ -91,7 +91,8 @@ dofbox_component(sim_robot
 # Its public headers name no simulation header (checked by dofbox_bench_side_headers
 # below); the simulated bench it can open is linked privately.
 dofbox_component(lab
-  SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_streaming.cpp position_moves.cpp
+  SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_run_log.cpp gait_run_record.cpp
+          gait_streaming.cpp position_moves.cpp
           protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp robot_wait_clock.cpp
           upstream_input.cpp
   PUBLIC dofbox::bus dofbox::results dofbox::robot CLI11::CLI11

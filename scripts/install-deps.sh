@@ -28,8 +28,10 @@ packages=(
   # plots and independent checks
   python3 python3-numpy python3-scipy python3-matplotlib
   octave octave-control gnuplot-nox fonts-freefont-otf
-  # the lab report and class overview (scripts/report.sh): templates, PDF, browser tests
-  python3-jinja2 chromium
+  # the lab report and class overview (scripts/report.sh): templates, PDF, browser tests;
+  # the student's answers.md rendered as Markdown; the hand-in test reads the PDF's text
+  # (pdftotext) and the zip (unzip)
+  python3-jinja2 chromium python3-markdown poppler-utils unzip
   # terminal tests
   socat bc
   # spreading a class's regeneration over machines (README, "For teaching assistants")

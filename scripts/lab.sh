@@ -4,28 +4,32 @@
 # then renders the figures and writes the lab report (OUT/report/index.html, printed at
 # the end; scripts/report.sh). Results land in results/ (or OUT).
 #
-#   scripts/lab.sh [--time] [--jobs N] [OUT]
+#   scripts/lab.sh [--time] [--video] [--jobs N] [OUT]
 #
-# --time prints how long each phase took (install check, build, exercises and figures,
-# report)
-# and each exercise's time. --jobs N: exercise processes at a time (default: the number
-# of cores + 1; the exercises spend much of their time waiting for the simulated
-# bench's pseudo-terminal, so one more than the cores keeps both busy; bench/README.md).
+# ex09's run writes its video.mp4 (the graded demonstration, shown in the report);
+# --video makes every robot exercise's (ex08-ex11; each costs about 1 s of wall time
+# per simulated second, bench/README.md). --time prints how long each phase took
+# (install check, build, exercises and figures, report) and each exercise's time.
+# --jobs N: exercise processes at a time (default: the number of cores + 1; the
+# exercises spend much of their time waiting for the simulated bench's
+# pseudo-terminal, so one more than the cores keeps both busy; bench/README.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DOFBOX_BUILD_DIR:-$root/build}"
 out="$root/results"
 timing=0
+videos=(--video-of 09)
 jobs=$(( $(nproc) + 1 ))
 out_given=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --time) timing=1; shift ;;
+    --video) videos=(--video); shift ;;
     --jobs)
       [ $# -ge 2 ] || { echo "lab.sh: --jobs needs a value (see --help)" >&2; exit 2; }
       [[ "$2" =~ ^[1-9][0-9]*$ ]] || { echo "lab.sh: --jobs '$2' must be a positive integer" >&2; exit 2; }
       jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     -*) echo "lab.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *)
       [ "$out_given" -eq 0 ] || { echo "lab.sh: one results folder only ('$out' and '$1')" >&2; exit 2; }
@@ -40,7 +44,7 @@ t1=$(now)
 "$root/scripts/build.sh"
 t2=$(now)
 status=0
-"$root/scripts/regenerate.sh" --bin "$build/bin" --out "$out" --jobs "$jobs" || status=$?
+"$root/scripts/regenerate.sh" --bin "$build/bin" --out "$out" --jobs "$jobs" "${videos[@]}" || status=$?
 t3=$(now)
 # The lab report of what was just made (and of any bench runs already in the folder).
 "$root/scripts/report.sh" "$out" || status=$?

@@ -89,6 +89,8 @@ def parse_arguments(argv):
                         "their results (ex01 -> ex04, ex05, ex06)")
     p.add_argument("--no-plots", action="store_true", help="do not draw the figures")
     p.add_argument("--video", action="store_true", help="ex08-ex11 also write video.mp4 (about 1 s of wall time per simulated second; bench/README.md)")
+    p.add_argument("--video-of", default="", metavar="NN[,NN...]",
+                   help="only these of ex08-ex11 write video.mp4 (e.g. 09: scripts/lab.sh's default)")
     p.add_argument("--print-jobs", action="store_true",
                    help="print one self-contained command per kit (for GNU parallel or a job array) and exit")
     p.add_argument("--table", action="store_true",
@@ -112,6 +114,12 @@ def parse_arguments(argv):
                 usage_error(f"--only '{a.only}': '{item}' is not an exercise number (01 .. 11, or ex01)")
             numbers.add(number)
         a.only = with_dependents(numbers)
+    a.video_of = set()
+    for item in filter(None, (i.strip().lower() for i in a.video_of.split(","))):
+        number = item[2:4] if item.startswith("ex") else item
+        if number not in ("08", "09", "10", "11"):
+            usage_error(f"--video-of '{item}': only ex08 .. ex11 make a video (08, 09, 10, 11)")
+        a.video_of.add(number)
     a.jobs_given = a.jobs is not None
     a.kits, a.seed = int(a.kits), int(a.seed)
     a.jobs = int(a.jobs) if a.jobs is not None else (os.cpu_count() or 1)
@@ -150,6 +158,8 @@ def print_jobs(args):
             cmd.append("--no-plots")
         if args.video:
             cmd.append("--video")
+        elif args.video_of:
+            cmd += ["--video-of", ",".join(sorted(args.video_of))]
         if args.only:
             cmd += ["--only", ",".join(sorted(args.only))]
         if args.jobs_given:
@@ -394,7 +404,7 @@ class Regeneration:
         cmd = [str(t.exe), "--yes", "--seed", str(t.seed), "--out", t.folder] + (["--quick"] if self.args.quick else [])
         if t.number in READS_UPSTREAM:
             cmd += ["--from", "simulated"]
-        if t.number in ("08", "09", "10", "11") and not self.args.video:
+        if t.number in ("08", "09", "10", "11") and not (self.args.video or t.number in self.args.video_of):
             cmd.append("--no-video")  # the video costs ~1 s per simulated second (issue 11)
         t.start = time.monotonic()
         with open(t.log, "wb") as log, open(os.devnull, "rb") as devnull:

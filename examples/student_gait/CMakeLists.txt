@@ -12,7 +12,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-find_package(dofbox 0.1 REQUIRED)
+# Built inside the toolkit's own build too (its tests run it): there dofbox::dofbox is
+# already a target.
+if(NOT TARGET dofbox::dofbox)
+  find_package(dofbox 0.1 REQUIRED)
+endif()
 
 add_executable(student_gait main.cpp keyboard.cpp simulated_truth.cpp)
 target_link_libraries(student_gait PRIVATE dofbox::dofbox)

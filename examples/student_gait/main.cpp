@@ -6,6 +6,9 @@
 //   student_gait --plan forward:2,stop:1,backward:2     # periods; stop in seconds
 //   student_gait --port /dev/ttyUSB0                    # keys: f, b, s, q + Enter
 //
+// Each run writes a result folder like ex09's (dofbox/lab/gait_run_record.hpp):
+// RESULTS/ex09_gait_control/programs/student_gait/ with data.csv, summary.json and, on
+// the simulated robot, video.mp4; scripts/report.sh shows it in exercise 9's section.
 // Ctrl-C stops every motor. docs/writing-your-own-program.md explains each piece.
 #include <cmath>
 #include <filesystem>
@@ -22,6 +25,7 @@
 #include "dofbox/base/errors.hpp"
 #include "dofbox/base/interrupt.hpp"
 #include "dofbox/lab/bench_connection.hpp"
+#include "dofbox/lab/gait_run_record.hpp"
 #include "dofbox/lab/gait_streaming.hpp"
 #include "dofbox/robot/robot_description.hpp"
 #include "dofbox/robot/robot_gait.hpp"
@@ -40,6 +44,9 @@ struct Options {
   std::string gait{"inchworm_wave"};
   std::string plan;                 // empty: the keyboard
   std::string dialect{"checked"};
+  std::string out;                  // results folder; empty: DOFBOX_RESULTS_DIR or ./results
+  bool no_video{false};
+  std::vector<std::string> command_line;
 };
 
 constexpr double kWatchdog_s = 0.5;
@@ -65,7 +72,8 @@ int run(const Options& o) {
   dofbox::install_interrupt_handlers();  // Ctrl-C: the streaming loop throws Interrupted
   const std::filesystem::path robot_path = data_file(o.robot, dofbox::robot_file);
   const dofbox::RobotDescription robot = dofbox::load_robot_description(robot_path);
-  const dofbox::Gait gait = dofbox::load_gait(data_file(o.gait, dofbox::gait_file), robot);
+  const std::filesystem::path gait_path = data_file(o.gait, dofbox::gait_file);
+  const dofbox::Gait gait = dofbox::load_gait(gait_path, robot);
   std::vector<dofbox::GaitSegment> plan;
   try {
     plan = dofbox::parse_gait_plan(o.plan, gait.period_s);
@@ -85,7 +93,18 @@ int run(const Options& o) {
   std::cout << fmt::format("robot {} ({} joints, {}), gait {}, bench {} (port {})\n", robot.name, joints.size(),
                            robot_path.string(), gait.name, bench.bench_name(), bench.port());
 
+  // The result folder (and, simulated, the video) of this run, as ex09 writes it.
+  dofbox::GaitRunRecord record(bench,
+                               {.program = "student_gait",
+                                .command_line = o.command_line,
+                                .results_root = o.out,
+                                .robot_file = robot_path,
+                                .gait_file = gait_path,
+                                .plan = o.plan,
+                                .video = !o.no_video},
+                               gait, std::cout);
   dofbox::GaitStreamer streamer(bench.bus(), bench.clock(), joints, gait);
+  record.attach(streamer);
   MotorsOffGuard motors_off(bench.bus(), joints);  // from here on, every exit turns the motors off
   if (!plan.empty()) {
     // A plan keeps the bus busy, so arm each module's watchdog: should this program
@@ -98,6 +117,7 @@ int run(const Options& o) {
   // After each segment: what it did, what the encoders read and (simulated robot)
   // where the robot's centre of mass is relative to the start.
   auto report = [&](const dofbox::GaitSegmentReport& r) {
+    record.on_segment(r);
     std::cout << fmt::format("{} {:.2f} s: {:.0f} bus cycles/s, joints [deg]{}",
                              dofbox::gait_command_name(r.segment.command), r.end_s - r.start_s, r.cycle_rate_Hz,
                              degrees(streamer.positions_rad()));
@@ -107,10 +127,10 @@ int run(const Options& o) {
     std::cout << std::endl;
   };
   if (!plan.empty()) {
-    streamer.run(plan, {}, report);
+    streamer.run(plan, record.cycle_callback(), report);
   } else {
     while (const std::optional<dofbox::GaitSegment> segment = next_key_segment(std::cin, std::cout, gait.period_s)) {
-      report(streamer.run(*segment));
+      report(streamer.run(*segment, record.cycle_callback()));
     }
     dofbox::check_interrupt();  // Ctrl-C at the prompt
   }
@@ -120,6 +140,7 @@ int run(const Options& o) {
   } else {
     std::cout << fmt::format("done; centre of mass travelled {:+.1f} mm\n", (x_end_m - x_start_m) * 1e3);
   }
+  record.finish();
   return 0;
 }
 
@@ -133,6 +154,9 @@ int main(int argc, char** argv) {
   app.add_option("--gait", o.gait, "gait: a name of the shipped data or a gait file")->capture_default_str();
   app.add_option("--plan", o.plan, "e.g. forward:2,stop:1,backward:2 (periods; stop in s); default: the keyboard");
   app.add_option("--dialect", o.dialect, "translator protocol: checked or devantech")->capture_default_str();
+  app.add_option("--out", o.out, "results folder (default: DOFBOX_RESULTS_DIR or ./results)");
+  app.add_flag("--no-video", o.no_video, "no video.mp4 of the simulated robot");
+  o.command_line.assign(argv, argv + argc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,13 +1,17 @@
 """The lab report of one results folder: RESULTS/report/index.html, one section per
 exercise in the handout's order with the handout's discussion points as headings, the
 figures and numbers each point asks for, the prediction beside the measurement, the
-run's provenance, and a marked box for every suspect or interrupted result. The
-student's own answers stay visible placeholders: the report never writes them."""
+run's provenance, and a marked box for every suspect or interrupted result. Under each
+point the student's answer from RESULTS/answers.md (answers.py; a visible empty box
+until written), beside the renders the student's own photos and films (own_media.py),
+and in exercise 9 the run of the student's own program when there is one."""
 import os
 import tomllib
 from pathlib import Path
 
-from results_reader import ReportError, newest_run
+import answers as answers_file
+import own_media
+from results_reader import ReportError, newest_own_run, newest_run
 from values import first_number, number_text, result_row, unit_text
 
 ROOT = Path(__file__).resolve().parent.parent.parent
@@ -46,8 +50,10 @@ def relative(path, start):
 
 
 def media(path, page_dir, caption):
-    kind = "video" if path.suffix.lower() in VIDEO else "image"
-    return {"src": relative(path, page_dir), "kind": kind, "name": path.name, "caption": caption}
+    kind = "video" if path.suffix.lower() in VIDEO + own_media.VIDEO_SUFFIXES else "image"
+    found = own_media.poster(path, page_dir) if kind == "video" else None
+    return {"src": relative(path, page_dir), "kind": kind, "name": path.name, "caption": caption,
+            "poster": relative(found, page_dir) if found else None}
 
 
 def describe_figure(exercise_title, name):
@@ -96,14 +102,39 @@ def provenance_of(run):
     return {"kind": run.kind, "bench": p.get("bench", ""), "date": p.get("date", ""),
             "seed": p.get("seed"), "version": p.get("version", ""), "run_status": p.get("status", ""),
             "command": " ".join(str(a) for a in p.get("command_line", []) or []), "inputs": inputs,
-            "folder": str(run.folder)}
+            "folder": str(run.folder), "program": run.program}
 
 
-def section(results_root, page_dir, entry, source):
-    run = newest_run(results_root, entry["folder"], source)
+def shown_run(results_root, entry, source):
+    """(run, note): a program of one's own's newest run when there is one, else the
+    toolkit's; the note says which is shown and where the other is."""
+    toolkit = newest_run(results_root, entry["folder"], source)
+    own = newest_own_run(results_root, entry["folder"], source)
+    if own is not None:
+        other = f"; the toolkit's own {entry['folder']} run is in {toolkit.folder}" if toolkit else ""
+        return own, {"own": True, "program": own.program or own.folder.name,
+                     "text": f"Shown: the run of your program {own.program or own.folder.name}{other}."}
+    if toolkit is not None and entry["folder"] == "ex09_gait_control":
+        return toolkit, {"own": False, "program": "",
+                         "text": f"Shown: the toolkit's own {entry['folder']}. A program of your own writes its run "
+                                 f"to {entry['folder']}/programs/PROGRAM/ (dofbox/lab/gait_run_record.hpp) "
+                                 f"and is shown here instead."}
+    return toolkit, None
+
+
+def own_media_of(results_root, page_dir, point):
+    kind = point.get("own_media")
+    if kind is None:
+        return [], None
+    found = [media(p, page_dir, f"Your {kind[:-1]}: {p.name}") for p in own_media.listed(results_root, kind)]
+    return found, relative(own_media.folder_of(results_root, kind), results_root)
+
+
+def section(results_root, page_dir, entry, source, answers):
+    run, shown = shown_run(results_root, entry, source)
     used = set()
     points = []
-    for point in entry.get("point", []):
+    for index, point in enumerate(entry.get("point", [])):
         figures = []
         if run is not None:
             for name in point.get("figures", []):
@@ -116,8 +147,12 @@ def section(results_root, page_dir, entry, source):
         for key in point.get("results", []):
             row = result_row(run, key) if run is not None else None
             (rows if row else missing).append(row if row else key)
-        points.append({"text": point["text"], "figures": figures, "missing_figures": missing_figures,
+        key = answers_file.point_key(entry, index)
+        own, own_folder = own_media_of(results_root, page_dir, point)
+        points.append({"key": key, "text": point["text"], "figures": figures, "missing_figures": missing_figures,
                        "rows": rows, "missing_results": missing, "answer_lines": int(point.get("answer", 0)),
+                       "answer": answers.by_point.get(key), "own_media": own, "own_folder": own_folder,
+                       "own_kind": point.get("own_media"),
                        "compare": comparison_rows(results_root, point, run, source)})
     others, all_rows, checks = [], [], []
     if run is not None:
@@ -126,7 +161,7 @@ def section(results_root, page_dir, entry, source):
         checks = [c for c in run.summary.get("checks", []) or [] if isinstance(c, dict)]
     anchor = entry["folder"].split("_", 1)[0]
     return {"anchor": anchor, "folder": entry["folder"], "title": entry["title"], "section": entry["section"],
-            "weight_pct": entry.get("weight_pct"), "run": run is not None,
+            "weight_pct": entry.get("weight_pct"), "run": run is not None, "shown": shown,
             "status": run.status if run else "missing", "reasons": run.reasons if run else [],
             "provenance": provenance_of(run) if run else None, "points": points, "other_figures": others,
             "all_results": [r for r in all_rows if r], "checks": checks,
@@ -137,10 +172,17 @@ def build(results_root, source="newest", title=None):
     """The context of the lab report of `results_root`."""
     results_root = Path(results_root).resolve()
     page_dir = results_root / "report"
-    sections = [section(results_root, page_dir, e, source) for e in load_skeleton()]
+    exercises = load_skeleton()
+    answers = answers_file.read(results_root, exercises)
+    sections = [section(results_root, page_dir, e, source, answers) for e in exercises]
     counts = {s: sum(1 for x in sections if x["status"] == s) for s in ("ok", "suspect", "interrupted", "missing")}
+    asked = sum(1 for e in exercises for p in e.get("point", []) if int(p.get("answer", 0)))
     return {"title": title or "DOF BOX II practical: lab report", "results_root": str(results_root),
-            "source": source, "sections": sections, "counts": counts}
+            "source": source, "sections": sections, "counts": counts,
+            "answers": {"file": relative(answers.path, results_root), "created": answers.created, "asked": asked,
+                        "unanswered": answers.unanswered, "over_limit": answers.over_limit,
+                        "unknown": answers.unknown, "line_characters": answers_file.LINE_CHARACTERS},
+            "answers_state": answers}
 
 
 def write(results_root, source="newest", title=None):

@@ -6,6 +6,9 @@ A results folder (docs/results.md) holds, per exercise, the simulated run at the
 `latest` pointing at the newest. The report shows the newest run by its provenance date
 (bench or simulated), unless asked for one kind (`--from bench|simulated`): the same
 rule the exercises use for their upstream inputs.
+
+A program of one's own doing an exercise (a student's ex09, dofbox/lab/gait_run_record.hpp)
+writes under `exNN_name/programs/<program>/` by the same two rules; own_runs() finds them.
 """
 import json
 import re
@@ -30,6 +33,11 @@ class Run:
     @property
     def provenance(self):
         return self.summary.get("provenance", {})
+
+    @property
+    def program(self):
+        """The program of one's own that made the run, or "" (the toolkit's exercise)."""
+        return str(self.provenance.get("program", "") or "")
 
     @property
     def date(self):
@@ -87,9 +95,10 @@ def load_summary(path):
     return summary
 
 
-def runs_of(results_root, exercise):
-    """Every run of `exercise` under `results_root`: the simulated one and the bench ones."""
-    base = Path(results_root) / exercise
+def runs_of(results_root, exercise, base=None):
+    """Every run of `exercise` under `results_root`: the simulated one and the bench ones
+    (`base`: another folder with the same layout, a program's own)."""
+    base = Path(results_root) / exercise if base is None else Path(base)
     runs = []
     top = base / SUMMARY
     if top.is_file():
@@ -113,6 +122,22 @@ def newest_run(results_root, exercise, source="newest"):
     if not runs:
         return None
     return max(runs, key=lambda r: (r.date, str(r.folder)))
+
+
+def own_runs(results_root, exercise):
+    """Every run of a program of one's own doing `exercise` (exNN_name/programs/*/)."""
+    programs = Path(results_root) / exercise / "programs"
+    if not programs.is_dir():
+        return []
+    return [r for folder in sorted(programs.iterdir()) if folder.is_dir() for r in runs_of(results_root, exercise, folder)]
+
+
+def newest_own_run(results_root, exercise, source="newest"):
+    """The newest run of a program of one's own (of one kind with source), or None."""
+    runs = own_runs(results_root, exercise)
+    if source in ("bench", "simulated"):
+        runs = [r for r in runs if r.kind == source]
+    return max(runs, key=lambda r: (r.date, str(r.folder))) if runs else None
 
 
 EXERCISE_NAME = re.compile(r"^ex\d\d_[a-z0-9_]+$")

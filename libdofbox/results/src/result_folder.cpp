@@ -74,15 +74,39 @@ fs::path ResultFolder::default_root() {
   return default_results_root();
 }
 
+namespace {
+
+void check_exercise_name(const std::string& exercise) {
+  if (!is_valid_exercise_name(exercise)) {
+    throw Error(fmt::format("exercise name '{}' does not match exNN_name (e.g. "
+                            "'ex01_reducer_efficiency')",
+                            exercise));
+  }
+}
+
+}  // namespace
+
 ResultFolder::ResultFolder(const fs::path& results_root, std::string exercise, bool simulated,
                            std::optional<std::chrono::system_clock::time_point> now)
     : exercise_(std::move(exercise)), simulated_(simulated) {
-  if (!is_valid_exercise_name(exercise_)) {
-    throw Error(fmt::format("exercise name '{}' does not match exNN_name (e.g. "
-                            "'ex01_reducer_efficiency')",
-                            exercise_));
-  }
+  check_exercise_name(exercise_);
   exercise_directory_ = results_root / exercise_;
+  open(now);
+}
+
+ResultFolder::ResultFolder(const fs::path& results_root, std::string exercise, std::string program, bool simulated,
+                           std::optional<std::chrono::system_clock::time_point> now)
+    : exercise_(std::move(exercise)), program_(std::move(program)), simulated_(simulated) {
+  check_exercise_name(exercise_);
+  static const std::regex pattern("[A-Za-z0-9_][A-Za-z0-9_.-]*");
+  if (!std::regex_match(program_, pattern) || program_ == "." || program_ == "..") {
+    throw Error(fmt::format("program name '{}' is not a folder name (letters, digits, '_', '-', '.')", program_));
+  }
+  exercise_directory_ = results_root / exercise_ / "programs" / program_;
+  open(now);
+}
+
+void ResultFolder::open(std::optional<std::chrono::system_clock::time_point> now) {
   make_directories(exercise_directory_);
   if (simulated_) {
     refuse_bench_data(exercise_directory_);

@@ -95,6 +95,7 @@ nlohmann::json to_json(const Summary& summary) {
     }
     provenance["inputs"] = inputs;
   }
+  if (!p.program.empty()) provenance["program"] = p.program;
   nlohmann::json checks = nlohmann::json::array();
   for (const PlausibilityCheck& check : summary.plausibility.checks()) {
     checks.push_back({{"name", check.name}, {"passed", check.passed}, {"detail", check.detail}});

@@ -6,24 +6,19 @@
 // (f, b, s, q + Enter) each run one period forwards, one backwards, 0.5 s stopped, or
 // quit. With --yes and no plan a default demonstration runs (the lab's regeneration).
 //
-// data.csv: a row every kGaitLogPeriod_s of bench time (50 Hz) and at each segment's
-// first cycle: time, command +1/-1/0, segment index, displacement of the centre of
-// mass since the start and its speed over the interval (simulated robot; NaN at a
-// bench), bus cycles per second over the interval; summary.json: displacement
-// (simulated robot), bus_cycles.
+// data.csv and summary.json: GaitRunLog (dofbox/lab/gait_run_log.hpp), the same record
+// a program of one's own writes (dofbox/lab/gait_run_record.hpp).
 #include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
 #include "dofbox/lab/exercise.hpp"
+#include "dofbox/lab/gait_run_log.hpp"
 #include "dofbox/lab/gait_streaming.hpp"
 #include "dofbox/results/plausibility.hpp"
 
 namespace dofbox {
-
-/// Period of data.csv's rows [s of bench time]: 50 Hz (the bus cycles at ~150-300 Hz).
-inline constexpr double kGaitLogPeriod_s = 0.02;
 
 /// The plan run with --yes and no --run.
 inline constexpr const char* kDefaultGaitDemonstration = "forward:3,stop:0.5,backward:3";
@@ -39,8 +34,7 @@ struct GaitControlRun {
   std::vector<double> segment_end_displacement_m;
 };
 
-/// Plausibility (simulated robot): the segments commanded forwards moved the robot
-/// forwards (their displacements sum to > 0), those commanded backwards backwards.
+/// check_gait_directions() of the run (lab/gait_run_log.hpp).
 void check_gait_control(const GaitControlRun& run, Plausibility& plausibility);
 
 /// The whole exercise on `exercise` (ExerciseBench::robot): programs the joints,

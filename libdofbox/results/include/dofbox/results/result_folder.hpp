@@ -7,6 +7,8 @@
 //       runs/<UTC timestamp>[-k]/     bench runs: a new folder every time, never
 //           data.csv ... figures/       overwritten; same files as above
 //       latest -> runs/<newest>       symlink to the newest bench run
+//       programs/<program>/           a program of one's own doing the exercise (a
+//           data.csv ... runs/ latest   student's ex09): the same two rules, its own place
 //
 // A bench measurement is never destroyed by a re-run, simulated or not.
 #include <chrono>
@@ -32,13 +34,21 @@ class ResultFolder {
   ResultFolder(const std::filesystem::path& results_root, std::string exercise, bool simulated,
                std::optional<std::chrono::system_clock::time_point> now = std::nullopt);
 
+  /// A program of one's own (`program`: letters, digits, '_', '-', '.') doing
+  /// `exercise`: the same rules under `<root>/<exercise>/programs/<program>/`, so its
+  /// runs neither replace the toolkit's nor are replaced by them.
+  ResultFolder(const std::filesystem::path& results_root, std::string exercise, std::string program, bool simulated,
+               std::optional<std::chrono::system_clock::time_point> now = std::nullopt);
+
   /// default_results_root() (dofbox/base/install_paths.hpp).
   static std::filesystem::path default_root();
 
   const std::string& exercise() const { return exercise_; }
   bool simulated() const { return simulated_; }
-  /// `<root>/<exercise>`.
+  /// `<root>/<exercise>` (a program of one's own: `<root>/<exercise>/programs/<program>`).
   const std::filesystem::path& exercise_directory() const { return exercise_directory_; }
+  /// The program of one's own, or "" (the toolkit's exercise).
+  const std::string& program() const { return program_; }
   /// The folder this run writes to.
   const std::filesystem::path& directory() const { return directory_; }
 
@@ -49,7 +59,10 @@ class ResultFolder {
   std::filesystem::path figures_directory() const { return directory_ / "figures"; }
 
  private:
+  void open(std::optional<std::chrono::system_clock::time_point> now);
+
   std::string exercise_;
+  std::string program_;
   bool simulated_{true};
   std::filesystem::path exercise_directory_;
   std::filesystem::path directory_;

@@ -9,6 +9,7 @@
 //     "provenance": { "toolkit": "dofbox", "version": "0.1.0", "bench": "simulated",
 //                     "seed": 42, "date": "2025-03-01T12:00:00Z",
 //                     "status": "complete", "command_line": ["ex01", "--simulated"],
+//                     "program": "student_gait",   // only for a program of one's own
 //                     "inputs": [ { "exercise": "ex01_reducer_efficiency", "path": "...",
 //                                   "bench": "/dev/ttyUSB0", "date": "...", "status": "ok" } ] },
 //     "status": "ok",            // "ok", "suspect" (a plausibility check failed) or
@@ -57,6 +58,9 @@ struct Provenance {
   std::string date_utc{};                     ///< ISO 8601 UTC; "" = now, at writing.
   RunStatus status{RunStatus::complete};
   std::vector<ProvenanceInput> inputs{};      ///< Earlier results used, if any.
+  /// A program of one's own that made the run ("student_gait"); "" for the toolkit's
+  /// exercises (written only when set).
+  std::string program{};
 };
 
 /// One key result: a number (or a list of numbers) with its unit ("" = dimensionless).
