@@ -104,8 +104,18 @@ class Answers:
     unknown: list = field(default_factory=list)      # headings that match no point
 
 
-def read(results_root, exercises):
-    path, created = ensure(results_root, exercises)
+def read(results_root, exercises, create=True):
+    """The answers of RESULTS/answers.md; `create`: write the file first when missing
+    (a class overview reads the kits' answers without writing into their folders)."""
+    if create:
+        path, created = ensure(results_root, exercises)
+    else:
+        path, created = Path(results_root) / FILE_NAME, False
+        if not path.is_file():
+            result = Answers(path, False)
+            result.unanswered = [(point_key(e, i), p["text"]) for e in exercises
+                                 for i, p in enumerate(e.get("point", [])) if int(p.get("answer", 0))]
+            return result
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as e:

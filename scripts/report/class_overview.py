@@ -113,7 +113,7 @@ def build(directory, source="newest", title=None):
     columns = load_columns()
     kits = []
     for kit in kit_folders(directory):
-        lab_report.write(kit, source)
+        lab_report.write(kit, source, create_answers=False)  # a kit's folder is its students'
         states = regenerate_states(kit)
         cells = [cell(kit, c, directory, source, states) for c in columns]
         kits.append({"name": kit.name if kit != directory else kit.name, "report":

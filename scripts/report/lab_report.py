@@ -168,12 +168,13 @@ def section(results_root, page_dir, entry, source, answers):
             "command": f"build/bin/{entry['folder']}"}
 
 
-def build(results_root, source="newest", title=None):
-    """The context of the lab report of `results_root`."""
+def build(results_root, source="newest", title=None, create_answers=True):
+    """The context of the lab report of `results_root` (`create_answers`: write
+    RESULTS/answers.md when it is missing)."""
     results_root = Path(results_root).resolve()
     page_dir = results_root / "report"
     exercises = load_skeleton()
-    answers = answers_file.read(results_root, exercises)
+    answers = answers_file.read(results_root, exercises, create_answers)
     sections = [section(results_root, page_dir, e, source, answers) for e in exercises]
     counts = {s: sum(1 for x in sections if x["status"] == s) for s in ("ok", "suspect", "interrupted", "missing")}
     asked = sum(1 for e in exercises for p in e.get("point", []) if int(p.get("answer", 0)))
@@ -185,10 +186,10 @@ def build(results_root, source="newest", title=None):
             "answers_state": answers}
 
 
-def write(results_root, source="newest", title=None):
+def write(results_root, source="newest", title=None, create_answers=True):
     """Writes RESULTS/report/index.html; returns its path."""
     results_root = Path(results_root).resolve()
-    context = build(results_root, source, title)
+    context = build(results_root, source, title, create_answers)
     html = environment().get_template("lab_report.html.j2").render(**context)
     out = results_root / "report" / "index.html"
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -73,6 +73,9 @@ def hand_in(results, page, context, args):
         print(f"{PROG}: --hand-in: {len(a['unanswered'])} point(s) unanswered in {results / a['file']}: {keys} "
               f"(answer them, or --allow-unanswered)", file=sys.stderr)
         return 1
+    if a["unanswered"]:
+        print(f"{PROG}: warning: handing in with {len(a['unanswered'])} point(s) unanswered "
+              f"(--allow-unanswered): {', '.join(k for k, _ in a['unanswered'])}", file=sys.stderr)
     if a["over_limit"]:
         over = ", ".join(f"{k} ({n} lines, at most {m})" for k, n, m in a["over_limit"])
         print(f"{PROG}: warning: answers over their line limit: {over}", file=sys.stderr)

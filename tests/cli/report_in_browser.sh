@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# scripts/report.sh on a real regenerated kit, opened in headless Chromium: every linked
-# figure, photo and video resolves, nothing is requested off the machine, each exercise
+# scripts/report.sh on a real regenerated kit (every value a discussion point names is
+# one its exercise writes: tests/report/check_named_values.py), opened in headless
+# Chromium: every linked figure, photo and video resolves, nothing is requested off the machine, each exercise
 # has its section, a constructed suspect result is marked (without relying on colour), a
 # bench run newer than the simulated one is the one shown, the screenshot is not blank,
 # and --pdf prints one A4 page or more per exercise. The class overview of two kits: the
@@ -35,6 +36,8 @@ grep -q "example.com" "$OUT/net.err" || { cat "$OUT/net.err" >&2; exit 1; }
 # One real kit, every exercise with its figures.
 K="$OUT/class/kit-01"
 "$SRC/scripts/regenerate.sh" --bin "$BIN" --out "$K" --quick --jobs 2 > "$OUT/regen.txt"
+# Every value a discussion point names is one its exercise's summary.json writes.
+"$python" "$SRC/tests/report/check_named_values.py" "$K"
 # regenerate.sh leaves the robot videos out (their cost); one short ex09 run with its video,
 # so that the report links a video and its contact sheet.
 "$BIN/ex09_gait_control" --quick --yes --out "$K" --run forward:1 > "$OUT/ex09.txt"

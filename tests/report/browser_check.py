@@ -2,6 +2,7 @@
 """Opens a report page in headless Chromium and checks it as a reader would see it.
 
   browser_check.py PAGE --sections ex01,ex02,... [--suspect ANCHOR_OR_CELL] [--screenshot OUT.png]
+                   [--shown ID:TEXT] [--image ID:SRC_END] [--video ID:SRC_END]
 
 Checks, failing with one line each:
 - every src/href in the page is relative (or a #fragment) and resolves to a file on disk;
@@ -11,6 +12,10 @@ Checks, failing with one line each:
   by --suspect is marked suspect in a way that does not depend on colour (a dashed
   border and the word SUSPECT or the ⚠ sign);
 - headings go in order (no level skipped) and every image has alt text;
+- each --shown ID:TEXT: the element of that id is on screen and its visible text holds
+  TEXT; each --image / --video ID:SRC_END: inside the element of that id an image that
+  loaded / a video that can play (its metadata read: a duration) whose src ends so, on
+  screen (repeatable);
 - a screenshot is not blank (its pixels vary, it is not all background).
 """
 import argparse
@@ -32,6 +37,20 @@ window.addEventListener('load', () => {
   for (const s of document.querySelectorAll('section[id]')) out.sections.push(s.id);
   out.headings = Array.from(document.querySelectorAll('h1, h2, h3, h4, h5, h6')).map(h => Number(h.tagName[1]));
   for (const v of document.querySelectorAll('video')) out.videos.push(v.getAttribute('src'));
+  const onScreen = (el) => { const r = el.getBoundingClientRect(); return getComputedStyle(el).display !== 'none' && r.width > 0 && r.height > 0; };
+  out.shown = {};
+  for (const [id, text] of (window.SHOWN || [])) {
+    const el = document.getElementById(id);
+    out.shown[id + ':' + text] = el ? {visible: onScreen(el), has: el.innerText.includes(text)} : null;
+  }
+  out.media = {};
+  for (const [kind, id, end] of (window.MEDIA || [])) {
+    const el = document.getElementById(id);
+    const found = el ? Array.from(el.querySelectorAll(kind === 'image' ? 'img' : 'video')).filter(m => (m.getAttribute('src') || '').endsWith(end)) : [];
+    out.media[kind + ' ' + id + ':' + end] = el === null ? null : found.map(m => ({visible: onScreen(m),
+      ok: kind === 'image' ? (m.complete && m.naturalWidth > 0) : (m.readyState >= 1 && m.duration > 0),
+      detail: kind === 'image' ? m.naturalWidth : ('readyState ' + m.readyState + ', duration ' + m.duration + ', error ' + (m.error ? m.error.code : 'none'))}));
+  }
   for (const id of (window.SUSPECT_IDS || [])) {
     const el = document.getElementById(id) || document.querySelector('[data-cell="' + id + '"]');
     if (!el) { out.suspect[id] = null; continue; }
@@ -109,11 +128,12 @@ def page_requests(netlog):
     return sorted(set(urls))
 
 
-def check_in_browser(page, sections, suspect):
+def check_in_browser(page, sections, suspect, shown=(), media=()):
     with tempfile.NamedTemporaryFile("w", suffix=".html", dir=page.parent, delete=False, encoding="utf-8") as f:
         text = page.read_text(encoding="utf-8")
         ids = json.dumps(suspect)
-        f.write(text.replace("</body>", f"<script>window.SUSPECT_IDS = {ids};</script>{CHECK_SCRIPT}</body>"))
+        extra = f"window.SHOWN = {json.dumps(list(shown))}; window.MEDIA = {json.dumps(list(media))};"
+        f.write(text.replace("</body>", f"<script>window.SUSPECT_IDS = {ids}; {extra}</script>{CHECK_SCRIPT}</body>"))
         probe = Path(f.name)
     netlog = probe.with_suffix(".netlog.json")
     try:
@@ -150,7 +170,22 @@ def check_in_browser(page, sections, suspect):
             fail(f"{page}: no element '{ident}' to check for the suspect mark")
         if not found["visible"] or "dashed" not in found["border"] or not ("SUSPECT" in found["text"] or "⚠" in found["text"]):
             fail(f"{page}: '{ident}' is not marked suspect without colour: {found}")
+    for key, found in result["shown"].items():
+        if found is None or not found["visible"] or not found["has"]:
+            fail(f"{page}: --shown {key}: {'no such element' if found is None else found}")
+    for key, found in result["media"].items():
+        if found is None:
+            fail(f"{page}: {key}: no element of that id")
+        if not any(m["visible"] and m["ok"] for m in found):
+            fail(f"{page}: {key}: not shown ({found or 'no such file in the element'})")
     return result
+
+
+def split_pair(text, option):
+    ident, sep, value = text.partition(":")
+    if not sep or not ident or not value:
+        fail(f"{option} '{text}': expected ID:VALUE")
+    return ident, value
 
 
 def check_screenshot(page, out, width=1280, height=1800):
@@ -172,6 +207,9 @@ def main():
     p.add_argument("--sections", default="")
     p.add_argument("--suspect", default="")
     p.add_argument("--screenshot", type=Path)
+    p.add_argument("--shown", action="append", default=[])
+    p.add_argument("--image", action="append", default=[])
+    p.add_argument("--video", action="append", default=[])
     a = p.parse_args()
     page = a.page.resolve()
     if not page.is_file():
@@ -179,12 +217,14 @@ def main():
     links = check_links(page)
     sections = [s for s in a.sections.split(",") if s]
     suspect = [s for s in a.suspect.split(",") if s]
-    result = check_in_browser(page, sections, suspect)
+    shown = [split_pair(s, "--shown") for s in a.shown]
+    media = [("image", *split_pair(s, "--image")) for s in a.image] + [("video", *split_pair(s, "--video")) for s in a.video]
+    result = check_in_browser(page, sections, suspect, shown, media)
     shot = a.screenshot or page.with_name(page.stem + "_screenshot.png")
     sd, differs = check_screenshot(page, shot)
     print(f"browser_check: {page.name}: {len(links)} links resolve, {len(result['images'])} images loaded, "
           f"{len(result['videos'])} videos, no network request (net log), sections ok, "
-          f"{len(suspect)} suspect marks, screenshot sd {sd:.3f} ({100 * differs:.0f} % non-background)")
+          f"{len(suspect)} suspect marks, {len(shown)} texts and {len(media)} media shown, screenshot sd {sd:.3f} ({100 * differs:.0f} % non-background)")
 
 
 if __name__ == "__main__":

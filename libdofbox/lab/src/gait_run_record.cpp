@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "dofbox/lab/exercise.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
 #include "dofbox/sim_robot/robot_world.hpp"
 #include "exercise_video.hpp"
@@ -94,6 +95,9 @@ void GaitRunRecord::finish() {
   writer_.finish(RunStatus::complete);
   finished_ = true;  // not before: should summary.json fail, the destructor still keeps the video
   video_->finish(&folder_.directory(), out_);
+  const std::vector<std::string> commands = plot_commands(kExercise, folder_.directory());
+  if (!commands.empty()) fmt::print(out_, "figures (ex09's, of this run):\n");
+  for (const std::string& command : commands) fmt::print(out_, "  {}\n", command);
   fmt::print(out_, "{}\n", plausibility_line(writer_.summary().plausibility));
 }
 
