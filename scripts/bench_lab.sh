@@ -7,7 +7,8 @@
 #   scripts/bench_lab.sh [--runs N] [--jobs N] [--regenerate-only] [--bin DIR]
 #
 # --regenerate-only times scripts/regenerate.sh alone (no install check, no build), e.g.
-# with --bin pointing at a copy of build/bin while others rebuild the shared build folder.
+# with --bin pointing at a copy of build/bin while others rebuild the shared build folder;
+# with ex09's video, as lab.sh runs it.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs=3
@@ -23,7 +24,7 @@ while [ $# -gt 0 ]; do
             jobs=(--jobs "$2"); shift 2 ;;
     --bin) need "$@"; bin="$2"; shift 2 ;;
     --regenerate-only) only_regenerate=1; shift ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "bench_lab.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -34,7 +35,7 @@ for ((i = 1; i <= runs; i++)); do
   out="$work/run-$i"
   s=$(date +%s.%N)
   if [ "$only_regenerate" -eq 1 ]; then
-    "$root/scripts/regenerate.sh" --bin "$bin" --out "$out" "${jobs[@]}" > "$work/log-$i" 2>&1
+    "$root/scripts/regenerate.sh" --bin "$bin" --out "$out" --video-of 09 "${jobs[@]}" > "$work/log-$i" 2>&1
   else
     "$root/scripts/lab.sh" --time "${jobs[@]}" "$out" > "$work/log-$i" 2>&1
   fi || { echo "bench_lab.sh: run $i failed (log follows)" >&2; cat "$work/log-$i" >&2; exit 1; }

@@ -6,9 +6,10 @@
 #
 #   scripts/lab.sh [--time] [--video] [--jobs N] [OUT]
 #
-# ex09's run writes its video.mp4 (the graded demonstration, shown in the report);
-# --video makes every robot exercise's (ex08-ex11; each costs about 1 s of wall time
-# per simulated second, bench/README.md). --time prints how long each phase took
+# ex09 walks one gait period forwards and one back and writes its video.mp4 (the graded
+# demonstration, shown in the report); --video makes every robot exercise's video
+# (ex08-ex11, ex09 its full demonstration; a video costs about 1 s of wall time per
+# simulated second, bench/README.md). --time prints how long each phase took
 # (install check, build, exercises and figures, report) and each exercise's time.
 # --jobs N: exercise processes at a time (default: the number of cores + 1; the
 # exercises spend much of their time waiting for the simulated bench's
@@ -29,7 +30,7 @@ while [ $# -gt 0 ]; do
       [ $# -ge 2 ] || { echo "lab.sh: --jobs needs a value (see --help)" >&2; exit 2; }
       [[ "$2" =~ ^[1-9][0-9]*$ ]] || { echo "lab.sh: --jobs '$2' must be a positive integer" >&2; exit 2; }
       jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "lab.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *)
       [ "$out_given" -eq 0 ] || { echo "lab.sh: one results folder only ('$out' and '$1')" >&2; exit 2; }

@@ -59,6 +59,11 @@ DEPENDS = {"04": ["01"], "05": ["01", "04"], "06": ["05"]}
 # this regeneration has just written, never a stale one nor a newer bench run of the
 # same folder (exercises run by a student pick the newest run, bench or simulated).
 READS_UPSTREAM = {"04", "05", "06"}
+# What ex09 walks when it makes its video (scripts/lab.sh's default, --video-of 09): one
+# gait period each way and a stop between, ~9 s simulated, instead of the 26 s default
+# demonstration: its video costs about 0.6 CPU s per simulated second (bench/README.md),
+# and lab.sh stays a 20-second command.
+VIDEO_RUN = {"09": ["--run", "forward:1,stop:0.5,backward:1"]}
 
 
 class Usage(argparse.ArgumentParser):
@@ -406,6 +411,8 @@ class Regeneration:
             cmd += ["--from", "simulated"]
         if t.number in ("08", "09", "10", "11") and not (self.args.video or t.number in self.args.video_of):
             cmd.append("--no-video")  # the video costs ~1 s per simulated second (issue 11)
+        elif t.number in self.args.video_of:
+            cmd += VIDEO_RUN.get(t.number, [])
         t.start = time.monotonic()
         with open(t.log, "wb") as log, open(os.devnull, "rb") as devnull:
             try:

@@ -144,3 +144,26 @@ TEST(ResultFolder, DefaultRootIsTheRepositoryResultsFolder) {
                                                         : fs::path(DOFBOX_SOURCE_DIR) / "results";
   EXPECT_EQ(ResultFolder::default_root(), expected);
 }
+
+TEST(ResultFolder, AProgramOfOnesOwnHasItsOwnPlaceWithTheSameRules) {
+  TempDir root("results");
+  ResultFolder toolkit(root.path(), "ex09_gait_control", true);
+  write(toolkit.csv_path(), "the toolkit's run");
+  ResultFolder own(root.path(), "ex09_gait_control", "my_gait", true);
+  EXPECT_EQ(own.directory(), root / "ex09_gait_control/programs/my_gait");
+  EXPECT_EQ(own.program(), "my_gait");
+  write(own.csv_path(), "mine");
+  ResultFolder own_bench(root.path(), "ex09_gait_control", "my_gait", false, kNoon);
+  EXPECT_EQ(own_bench.directory(), root / "ex09_gait_control/programs/my_gait/runs/20250301T120000Z");
+  EXPECT_EQ(fs::read_symlink(root / "ex09_gait_control/programs/my_gait/latest"), fs::path("runs/20250301T120000Z"));
+  // A regeneration of the toolkit's ex09 leaves the program's runs alone, and the
+  // program's simulated run leaves the toolkit's.
+  ResultFolder again(root.path(), "ex09_gait_control", true);
+  EXPECT_TRUE(fs::exists(own.csv_path()));
+  EXPECT_TRUE(fs::is_directory(own_bench.directory()));
+  EXPECT_FALSE(fs::exists(root / "ex09_gait_control/latest"));
+  EXPECT_THAT(error_of([&] { ResultFolder(root.path(), "ex09_gait_control", "a/b", true); }),
+              HasSubstr("program name 'a/b' is not a folder name"));
+  EXPECT_THAT(error_of([&] { ResultFolder(root.path(), "ex09_gait_control", "", true); }),
+              HasSubstr("program name '' is not a folder name"));
+}
