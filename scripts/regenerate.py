@@ -64,6 +64,8 @@ READS_UPSTREAM = {"04", "05", "06"}
 # demonstration: its video costs about 0.6 CPU s per simulated second (bench/README.md),
 # and lab.sh stays a 20-second command.
 VIDEO_RUN = {"09": ["--run", "forward:1,stop:0.5,backward:1"]}
+# Its time then (the video is most of it), so that it starts among the first.
+VIDEO_ESTIMATE_S = {"09": 8.0}
 
 
 class Usage(argparse.ArgumentParser):
@@ -119,8 +121,8 @@ def parse_arguments(argv):
                 usage_error(f"--only '{a.only}': '{item}' is not an exercise number (01 .. 11, or ex01)")
             numbers.add(number)
         a.only = with_dependents(numbers)
-    a.video_of = set()
-    for item in filter(None, (i.strip().lower() for i in a.video_of.split(","))):
+    video_of, a.video_of = a.video_of, set()
+    for item in filter(None, (i.strip().lower() for i in video_of.split(","))):
         number = item[2:4] if item.startswith("ex") else item
         if number not in ("08", "09", "10", "11"):
             usage_error(f"--video-of '{item}': only ex08 .. ex11 make a video (08, 09, 10, 11)")
@@ -244,7 +246,9 @@ class Regeneration:
                 for d in t.deps:
                     d.dependents.append(t)
         factor = 0.5 if args.quick else 1.0
-        self.base_estimate = {t.number: factor * ESTIMATE_S.get(t.number, 2.0) for t in self.tasks}
+        self.base_estimate = {t.number: factor * (VIDEO_ESTIMATE_S[t.number] if t.number in args.video_of and
+                                                  t.number in VIDEO_ESTIMATE_S else ESTIMATE_S.get(t.number, 2.0))
+                              for t in self.tasks}
         for t in reversed(self.tasks):  # chains: dependents come later in exercise order
             t.chain_s = self.base_estimate[t.number] + max((d.chain_s for d in t.dependents), default=0.0)
         self.tty = sys.stdout.isatty()
