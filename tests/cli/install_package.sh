@@ -2,8 +2,9 @@
 # The installable package (docs/writing-your-own-program.md): `cmake --install` into a
 # temporary prefix; examples/student_gait configured with find_package(dofbox) against
 # that prefix only, built, and run on the simulated robot (it walks forwards, then
-# back); an installed exercise run with no data directory in the environment finds
-# the prefix's share/dofbox and writes ./results.
+# back, and writes ex09's result folder with its video); an installed exercise run
+# with no data directory in the environment finds the prefix's share/dofbox and writes
+# ./results.
 set -euo pipefail
 BIN=$1
 SRC=$2
@@ -39,7 +40,7 @@ cmake -S "$SRC/examples/student_gait" -B "$TMP/build" "${CONFIG[@]}" > "$TMP/con
 cmake --build "$TMP/build" -j2 > "$TMP/build.txt" || { cat "$TMP/build.txt"; exit 1; }
 
 mkdir "$TMP/work" && cd "$TMP/work"
-"$TMP/build/student_gait" --plan forward:2,stop:0.5,backward:2 > "$TMP/walk.txt"
+"$TMP/build/student_gait" --plan forward:2,stop:0.5,backward:2 --no-video > "$TMP/walk.txt"
 cat "$TMP/walk.txt"
 # Its data came from the prefix, not from the source tree it was built next to.
 grep -q "robot inchworm (6 joints, $P/share/dofbox/robots/inchworm.toml)" "$TMP/walk.txt"
@@ -56,6 +57,17 @@ grep -q "^done; centre of mass travelled" "$TMP/walk.txt"
 cp -r "$P/share/dofbox" "$TMP/mydata"
 DOFBOX_DATA_DIR=$TMP/mydata "$TMP/build/student_gait" --plan stop:0.1 > "$TMP/override.txt"
 grep -q "$TMP/mydata/robots/inchworm.toml" "$TMP/override.txt"
+# Each run wrote ex09's record through the installed library (dofbox/lab/gait_run_record.hpp)
+# into ./results: the last one (simulated, so it replaced the walk's) with its video.
+own="$TMP/work/results/ex09_gait_control/programs/student_gait"
+test -s "$own/data.csv" && test -s "$own/video.mp4" && test -s "$own/figures/frames.png"
+python3 - "$own/summary.json" "$TMP/build/student_gait" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["provenance"]["program"] == "student_gait", s["provenance"]
+assert s["parameters"]["executable"] == sys.argv[2], s["parameters"]
+assert s["parameters"]["video"] == "video.mp4", s["parameters"]
+PY
 # A bad plan is a usage error, named.
 if "$TMP/build/student_gait" --plan forward:1,sideways:2 2> "$TMP/err.txt"; then exit 1; else test $? -eq 2; fi
 grep -q "gait plan item 'sideways:2': unknown 'sideways'" "$TMP/err.txt"
