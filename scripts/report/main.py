@@ -117,6 +117,8 @@ def main(argv):
     args = p.parse_args(argv)
     if args.class_dir is not None and (args.photo or args.video or args.hand_in):
         p.error("--photo, --video and --hand-in work on one results folder, not with --class")
+    if args.upload_limit_mb is not None and not args.upload_limit_mb > 0:
+        p.error(f"--upload-limit-mb {args.upload_limit_mb:g}: must be a size above 0 MB")
     if not args.hand_in and (args.allow_unanswered or args.code or args.upload_limit_mb is not None):
         p.error("--allow-unanswered, --code and --upload-limit-mb go with --hand-in")
 
