@@ -88,6 +88,17 @@ TEST(Summary, AbsentSeedIsNullAndGivenDateIsKept) {
   EXPECT_TRUE(j["parameters"].is_object());
 }
 
+TEST(Summary, AProgramOfOnesOwnIsNamedInTheProvenanceAndTheToolkitsAreNot) {
+  TempDir dir("summary");
+  Summary s;
+  s.exercise = "ex09_gait_control";
+  dofbox::write_summary_json(dir / "toolkit.json", s);
+  EXPECT_FALSE(dofbox::read_summary_json(dir / "toolkit.json")["provenance"].contains("program"));
+  s.provenance.program = "student_gait";
+  dofbox::write_summary_json(dir / "own.json", s);
+  EXPECT_EQ(dofbox::read_summary_json(dir / "own.json")["provenance"]["program"], "student_gait");
+}
+
 TEST(Summary, RejectsResultNamesNoReaderAccepts) {
   Summary s;
   EXPECT_THAT(error_of([&] { s.set_result("gain margin", 1.0, "dB"); }),
