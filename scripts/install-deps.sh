@@ -44,9 +44,9 @@ lab_packages=(
   libglfw3-dev
   # figures
   python3 python3-numpy python3-scipy python3-matplotlib
-  # the lab report (scripts/report.sh): templates, and its PDF printed by Chromium;
-  # lab.sh --time
-  python3-jinja2 chromium bc
+  # the lab report (scripts/report.sh): templates, the student's answers.md rendered as
+  # Markdown, and its PDF printed by Chromium; lab.sh --time
+  python3-jinja2 python3-markdown chromium bc
 )
 test_packages=(
   # tests and benchmarks
@@ -57,6 +57,8 @@ test_packages=(
   octave octave-control gnuplot-nox fonts-freefont-otf
   # the live view's test runs it under Xvfb and plays mouse and keys at it
   xvfb xauth xdotool
+  # the hand-in test reads the PDF's text (pdftotext) and unpacks the code zip
+  poppler-utils unzip
   # terminal tests
   socat
   # spreading a class's regeneration over machines (README, "For teaching assistants"),

@@ -5,7 +5,8 @@ caught by the tests it names.
     scripts/mutation_smoke.sh [--work DIR] [--only NAME] [--jobs N] [--keep]
 
 The tree as it is (tracked files, uncommitted edits included) is copied to DIR/src
-(default: a new temporary folder) and built once into DIR/src/build. The named tests
+(default: a new temporary folder; an earlier DIR is updated in place) and built into
+DIR/src/build. The named tests
 must pass there first; then each mutant in turn replaces its text, the test program is
 rebuilt incrementally, its tests run, and the file is put back. A mutant is killed when
 at least one test fails; the run fails (exit 1) when any mutant survives, and names the
@@ -114,8 +115,7 @@ def main(argv):
         logs = work / "logs"
         logs.mkdir(parents=True, exist_ok=True)
         print(f"{PROG}: {len(mutants)} mutants; scratch tree {src}")
-        if not src.exists():
-            copy_tree(src)
+        copy_tree(src)  # over an earlier scratch tree: unchanged files keep their times
         t0 = time.monotonic()
         if not build(src, args.jobs, logs / "build-baseline.log"):
             raise ListError(f"the unmutated copy does not build: {logs / 'build-baseline.log'}")

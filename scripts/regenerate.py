@@ -59,6 +59,13 @@ DEPENDS = {"04": ["01"], "05": ["01", "04"], "06": ["05"]}
 # this regeneration has just written, never a stale one nor a newer bench run of the
 # same folder (exercises run by a student pick the newest run, bench or simulated).
 READS_UPSTREAM = {"04", "05", "06"}
+# What ex09 walks when it makes its video (scripts/lab.sh's default, --video-of 09): one
+# gait period each way and a stop between, ~9 s simulated, instead of the 26 s default
+# demonstration: its video costs about 0.6 CPU s per simulated second (bench/README.md),
+# and lab.sh stays a 20-second command.
+VIDEO_RUN = {"09": ["--run", "forward:1,stop:0.5,backward:1"]}
+# Its time then (the video is most of it), so that it starts among the first.
+VIDEO_ESTIMATE_S = {"09": 8.0}
 
 
 class Usage(argparse.ArgumentParser):
@@ -89,6 +96,8 @@ def parse_arguments(argv):
                         "their results (ex01 -> ex04, ex05, ex06)")
     p.add_argument("--no-plots", action="store_true", help="do not draw the figures")
     p.add_argument("--video", action="store_true", help="ex08-ex11 also write video.mp4 (about 1 s of wall time per simulated second; bench/README.md)")
+    p.add_argument("--video-of", default="", metavar="NN[,NN...]",
+                   help="only these of ex08-ex11 write video.mp4 (e.g. 09: scripts/lab.sh's default)")
     p.add_argument("--print-jobs", action="store_true",
                    help="print one self-contained command per kit (for GNU parallel or a job array) and exit")
     p.add_argument("--table", action="store_true",
@@ -112,6 +121,12 @@ def parse_arguments(argv):
                 usage_error(f"--only '{a.only}': '{item}' is not an exercise number (01 .. 11, or ex01)")
             numbers.add(number)
         a.only = with_dependents(numbers)
+    video_of, a.video_of = a.video_of, set()
+    for item in filter(None, (i.strip().lower() for i in video_of.split(","))):
+        number = item[2:4] if item.startswith("ex") else item
+        if number not in ("08", "09", "10", "11"):
+            usage_error(f"--video-of '{item}': only ex08 .. ex11 make a video (08, 09, 10, 11)")
+        a.video_of.add(number)
     a.jobs_given = a.jobs is not None
     a.kits, a.seed = int(a.kits), int(a.seed)
     a.jobs = int(a.jobs) if a.jobs is not None else (os.cpu_count() or 1)
@@ -150,6 +165,8 @@ def print_jobs(args):
             cmd.append("--no-plots")
         if args.video:
             cmd.append("--video")
+        elif args.video_of:
+            cmd += ["--video-of", ",".join(sorted(args.video_of))]
         if args.only:
             cmd += ["--only", ",".join(sorted(args.only))]
         if args.jobs_given:
@@ -229,7 +246,9 @@ class Regeneration:
                 for d in t.deps:
                     d.dependents.append(t)
         factor = 0.5 if args.quick else 1.0
-        self.base_estimate = {t.number: factor * ESTIMATE_S.get(t.number, 2.0) for t in self.tasks}
+        self.base_estimate = {t.number: factor * (VIDEO_ESTIMATE_S[t.number] if t.number in args.video_of and
+                                                  t.number in VIDEO_ESTIMATE_S else ESTIMATE_S.get(t.number, 2.0))
+                              for t in self.tasks}
         for t in reversed(self.tasks):  # chains: dependents come later in exercise order
             t.chain_s = self.base_estimate[t.number] + max((d.chain_s for d in t.dependents), default=0.0)
         self.tty = sys.stdout.isatty()
@@ -394,8 +413,10 @@ class Regeneration:
         cmd = [str(t.exe), "--yes", "--seed", str(t.seed), "--out", t.folder] + (["--quick"] if self.args.quick else [])
         if t.number in READS_UPSTREAM:
             cmd += ["--from", "simulated"]
-        if t.number in ("08", "09", "10", "11") and not self.args.video:
+        if t.number in ("08", "09", "10", "11") and not (self.args.video or t.number in self.args.video_of):
             cmd.append("--no-video")  # the video costs ~1 s per simulated second (issue 11)
+        elif t.number in self.args.video_of:
+            cmd += VIDEO_RUN.get(t.number, [])
         t.start = time.monotonic()
         with open(t.log, "wb") as log, open(os.devnull, "rb") as devnull:
             try:
