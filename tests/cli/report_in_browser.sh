@@ -9,6 +9,7 @@
 set -euo pipefail
 BIN=$1
 SRC=$2
+source "$SRC/tests/cli/skips.bash"
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 python="$("$SRC/scripts/python_with_matplotlib.sh")"
@@ -41,7 +42,7 @@ K="$OUT/class/kit-01"
 # regenerate.sh leaves the robot videos out (their cost); one short ex09 run with its video,
 # so that the report links a video and its contact sheet.
 "$BIN/ex09_gait_control" --quick --yes --out "$K" --run forward:1 > "$OUT/ex09.txt"
-[ -f "$K/ex09_gait_control/video.mp4" ] || echo "report_in_browser: note: ex09 wrote no video (no EGL here?)"
+[ -f "$K/ex09_gait_control/video.mp4" ] || skip_check "ex09's video in the report" "ex09 wrote no video (no EGL here?)"
 
 # A constructed suspect result (ex03) and a bench run of ex02 newer than its simulated run.
 "$python" - "$K" <<'PY'
@@ -100,4 +101,5 @@ grep -q "class overview: $OUT/class/index.html (2 kits)" "$OUT/class.txt" || { c
 [ -f "$OUT/class/kit-02/report/index.html" ] || { echo "class overview: kit-02's own report not written" >&2; exit 1; }
 grep -q 'href="kit-02/report/index.html#ex10"' "$OUT/class/index.html" ||
   { echo "class overview: the suspect cell does not link to kit-02's report" >&2; exit 1; }
+finish_checks
 echo "report_in_browser: ok ($pages PDF pages)"
