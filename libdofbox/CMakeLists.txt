@@ -83,7 +83,7 @@ find_package(glfw3 REQUIRED)
 dofbox_component(sim_robot
   SOURCES gait_playback.cpp robot_bench.cpp robot_dynamics.cpp robot_geometry.cpp robot_mjcf.cpp
           robot_module_drive.cpp robot_world.cpp robot_look.cpp robot_renderer.cpp robot_video.cpp robot_view_window.cpp robot_floor_rest.cpp
-          overlay_lines.cpp encoder_posed_robot.cpp gl_libraries_kept_loaded.cpp
+          overlay_lines.cpp encoder_posed_robot.cpp gl_libraries_kept_loaded.cpp film_strip.cpp
   PUBLIC dofbox::sim dofbox::robot
   PRIVATE dofbox::analysis dofbox::mujoco OpenGL::EGL PNG::PNG glfw)
 

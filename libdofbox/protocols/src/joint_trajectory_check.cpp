@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "dofbox/base/interrupt.hpp"
 #include "dofbox/bus/module_commands.hpp"
 #include "dofbox/module/torque_rating.hpp"
+#include "dofbox/sim_robot/film_strip.hpp"
 #include "dofbox/sim_robot/gait_playback.hpp"
 #include "dofbox/sim_robot/robot_bench.hpp"
 #include "dofbox/sim_robot/robot_dynamics.hpp"
@@ -82,6 +84,21 @@ class TorqueWatch {
   long samples_{};
   long over_{};
 };
+
+constexpr int kFilmStripStills = 8;  // t = 0, T/8, ..., T: nine pictures
+
+// figures/film_strip_<direction>.png: the movement sequence rendered (film_strip.hpp).
+void write_film_strip(Exercise& ex, const RobotWorld& world, const std::vector<FilmStripFrame>& strip,
+                      const char* direction) {
+  const std::filesystem::path path = ex.folder().figures_directory() / fmt::format("film_strip_{}.png", direction);
+  try {
+    std::filesystem::create_directories(path.parent_path());
+    write_png(path, film_strip(world, strip));
+    fmt::print(ex.out(), "film strip: {} ({} pictures, t = 0 ... T)\n", path.string(), strip.size());
+  } catch (const RenderUnavailable& e) {
+    fmt::print(ex.out(), "film strip: skipped, no picture can be rendered here ({})\n", e.what());
+  }
+}
 
 }  // namespace
 
@@ -194,8 +211,16 @@ JointTrajectoryCheck run_joint_trajectory_check(Exercise& ex) {
     shaft_watch.close_all();
     const double x0 = world.centre_of_mass_m().x();
     const auto ticks = static_cast<long>(std::lround(periods * gait.period_s / h));
+    // The film strip's instants: t = i T / 8 of the first period (figures only).
+    std::vector<FilmStripFrame> strip;
+    int next_still = 0;
     for (long k = 0; k <= ticks; ++k) {
       if (k % 64 == 0) check_interrupt();
+      if (next_still <= kFilmStripStills && k == std::lround(next_still * gait.period_s / kFilmStripStills / h)) {
+        strip.push_back(film_strip_frame(world, fmt::format("{}/{} T = {:.2f} s", next_still, kFilmStripStills,
+                                                            next_still * gait.period_s / kFilmStripStills)));
+        ++next_still;
+      }
       const double gait_t = playback->gait_time_s - h;  // setpoint written at this tick
       const double time_s = world.time_s() - blend_s;
       const PlannedState plan = planned_state(gait, gait_t, direction);
@@ -231,6 +256,7 @@ JointTrajectoryCheck run_joint_trajectory_check(Exercise& ex) {
       }
     }
     (dir == 0 ? check.displacement_forwards_m : check.displacement_backwards_m) = world.centre_of_mass_m().x() - x0;
+    write_film_strip(ex, world, strip, direction_name(dir));
   }
   check.over_rating_fraction = shaft_watch.over_fraction();
   if (pairs > 0) {

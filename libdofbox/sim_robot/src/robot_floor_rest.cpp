@@ -22,6 +22,7 @@ double rest_on_floor(RobotWorld& world) {
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
     if (body == 0 || m->body_rootid[body] != robot_root) continue;  // the floor, a payload
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;  // drawn only
     const double* p = d->geom_xpos + 3 * g;
     const double* r = d->geom_xmat + 9 * g;  // row-major: world = R * local
     if (m->geom_type[g] == mjGEOM_BOX) {

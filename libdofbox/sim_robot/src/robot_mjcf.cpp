@@ -99,8 +99,15 @@ struct Builder {
       const double w = robot.geometry.width_m;
       const double h = robot.geometry.height_m;
       out += fmt::format(
-          "{}<geom name=\"{}_box\" class=\"robot\" type=\"box\" size=\"{} {} {}\" pos=\"0 0 {}\" material=\"{}\"/>\n",
+          "{}<geom name=\"{}_box\" class=\"robot\" type=\"box\" size=\"{} {} {}\" pos=\"0 0 {}\" material=\"{}\" group=\"3\"/>\n",
           inner, robot.modules[m].name, num(w / 2), num(w / 2), num(h / 2), num(h / 2), module_material_name(m));
+    }
+    // What is drawn (robot_look.hpp): visual-only geoms, no contact, no mass.
+    out += mjcf_module_visuals(robot, m, part, inner);
+    for (const RobotConnection& c : robot.connections) {
+      if (c.module_a == m && find_connector(robot.geometry, c.connector_a)->part == part) {
+        out += mjcf_connection_visual(robot, c, inner);
+      }
     }
     // Children: the module's other part through the hinge, then connected parts.
     const ModulePart other = part == ModulePart::main ? ModulePart::output : ModulePart::main;
@@ -200,6 +207,7 @@ std::string robot_mjcf(const RobotDescription& robot, const ModuleParameters& mo
       "    <default class=\"robot\"><geom contype=\"1\" conaffinity=\"2\" condim=\"{}\" "
       "friction=\"{} 0.005 0.0001\" solref=\"{}\"/></default>\n",
       floor_condim, num(options.floor_friction), solref);
+  out += mjcf_look_default();
   out += "  </default>\n";
   if (options.payload) {
     const Eigen::Vector3d h = options.payload->size_m / 2;

@@ -228,6 +228,9 @@ struct RobotVideo::Impl {
           RenderOptions ro;
           ro.width = options.width;
           ro.height = options.height;
+          ro.multisamples = options.multisamples;
+          ro.shadows = options.shadows;
+          ro.module_labels = options.module_labels;
           renderer = std::make_unique<RobotRenderer>(*request.model, ro);
           renderer_model = request.model.get();
           hold = request.model;
@@ -235,8 +238,11 @@ struct RobotVideo::Impl {
         renderer->pose(request.qpos.data());
         const Eigen::Vector3d com = renderer->robot_centre_of_mass_m();
         if (new_world && rendered == 0) {
-          camera = renderer->photo_camera(PhotoView::iso);
-          camera.elevation_deg = -25.0;
+          // Framed on the first pose with room to move and rise.
+          CameraView direction;
+          direction.azimuth_deg = 120.0;
+          direction.elevation_deg = -25.0;
+          camera = renderer->framed_camera(direction, 0.6);
         } else {
           // Follow the robot: first-order lag of 0.5 s on the horizontal position.
           const double a = 1.0 - std::exp(-(1.0 / options.fps) / 0.5);
@@ -246,7 +252,7 @@ struct RobotVideo::Impl {
         std::string left = "time";
         std::string right = fmt::format("{:.2f} s", request.time_s);
         request.lines.append_to(left, right);
-        left += "\nmoved";
+        left += "\ncentre of mass moved";
         right += fmt::format("\n{:+.0f} mm", request.moved_m * 1e3);
         if (!options.title.empty()) {
           left = options.title + "\n" + left;
@@ -362,14 +368,14 @@ void RobotVideo::offer(const RobotWorld& world, double time_s) {
   if (new_world) {
     impl_->last_world_model = m;
     impl_->model_copy = SharedModel(mj_copyModel(nullptr, m), ModelDeleter{});
-    impl_->start_x_m = world.base_position_m().x();
+    impl_->start_x_m = world.centre_of_mass_m().x();
   }
   if (time_s + 1e-9 < impl_->next_frame_s) return;
   FrameRequest r;
   r.model = impl_->model_copy;
   r.qpos.assign(world.data().qpos, world.data().qpos + m->nq);
   r.time_s = time_s;
-  r.moved_m = world.base_position_m().x() - impl_->start_x_m;
+  r.moved_m = world.centre_of_mass_m().x() - impl_->start_x_m;
   r.lines = impl_->lines;
   // The next frame is due 1 / fps later; after a gap (no offers for a while) the
   // video goes on from now rather than repeating frames.

@@ -9,7 +9,7 @@ namespace dofbox {
 class RobotWorld;
 
 /// Moves `world`'s free root joint vertically so that the robot's lowest box corner
-/// (other geoms: their bounding sphere) touches the floor, then recomputes positions
+/// (other colliding geoms: their bounding sphere; visual-only geoms are not counted) touches the floor, then recomputes positions
 /// (mj_forward). Returns the height change [m]; 0 when the root is not a free joint.
 double rest_on_floor(RobotWorld& world);
 

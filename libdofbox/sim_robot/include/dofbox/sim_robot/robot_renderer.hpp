@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,9 @@ struct CameraView {
   double distance_m{1.0};
   double azimuth_deg{120.0};
   double elevation_deg{-25.0};
+  /// Where the scale bar (RenderOptions::scale_bar) starts on the floor: set by
+  /// framed_camera; when empty, placed in front of the robot's present pose.
+  std::optional<Eigen::Vector3d> scale_bar_start_m;
 };
 
 /// The named views of the photos: iso (from the front-right, above), side (from -y,
@@ -65,9 +69,14 @@ const char* photo_view_name(PhotoView view);
 struct RenderOptions {
   int width{960};
   int height{540};
-  int multisamples{0};     // 0: fastest; photos use 4
+  int multisamples{0};     // MSAA samples (MuJoCo's offsamples); 0: none; photos use 4
   bool shadows{false};     // shadow map pass (costly on llvmpipe)
-  bool module_labels{false};  // module names at their boxes
+  /// Each module's name and bus address ("m1 0x10") on a dark label at its box (the
+  /// model's label sites, robot_look.hpp).
+  bool module_labels{false};
+  /// A 100 mm scale bar (ten 10 mm blocks, black and white) on the floor in front of
+  /// the robot, with its length written beside it.
+  bool scale_bar{false};
 };
 
 class RobotRenderer {
@@ -87,14 +96,22 @@ class RobotRenderer {
   void pose(const double* qpos);
   /// Centre of mass of the robot (the root's subtree) in the present pose [m].
   Eigen::Vector3d robot_centre_of_mass_m() const;
-  /// A camera distance at which the whole robot (bounding sphere of its geoms in the
-  /// present pose) fits the frame's height, with a margin.
-  double framing_distance_m() const;
-  /// The camera of a named view of the robot in the present pose.
-  CameraView photo_camera(PhotoView view) const;
+  /// The camera of a named view of the robot in the present pose, aimed at the centre of
+  /// the robot's bounding box (its geoms' corners, the scale bar's when it is drawn) as
+  /// seen from that view, at the distance where the box fills `fill` of the frame's
+  /// width or height, whichever it reaches first (perspective included).
+  CameraView photo_camera(PhotoView view, double fill = 0.85) const;
+  /// The same for any direction (azimuth, elevation of `direction`; its lookat and
+  /// distance are replaced).
+  CameraView framed_camera(CameraView direction, double fill = 0.85) const;
+  /// The same, framing `points` (e.g. the robot_points_m of several poses).
+  CameraView framed_camera(CameraView direction, double fill, const std::vector<Eigen::Vector3d>& points) const;
+  /// Corners of the boxes around the robot's geoms in the present pose [m].
+  std::vector<Eigen::Vector3d> robot_points_m() const;
 
   /// Renders the present pose from `camera`, with `overlay_left` / `overlay_right`
-  /// (lines separated by '\n', drawn top-left as two columns) when not empty.
+  /// (lines separated by '\n', drawn top-left as two columns: keys light grey, values
+  /// white, on a dark translucent panel) when not empty.
   RgbImage render(const CameraView& camera, const std::string& overlay_left = {},
                   const std::string& overlay_right = {});
   /// The same into `image`, reusing its storage (a video renders every frame into one).
@@ -103,6 +120,10 @@ class RobotRenderer {
 
  private:
   struct Gl;
+  Eigen::Vector3d scale_bar_start_m(const CameraView& camera, const std::vector<Eigen::Vector3d>& points) const;
+  void add_scale_bar(const CameraView& camera);
+  void draw_labels(const CameraView& camera);
+  void draw_overlay(const std::string& left, const std::string& right);
   RenderOptions options_;
   std::unique_ptr<Gl> gl_;
   mjModel_* model_{nullptr};

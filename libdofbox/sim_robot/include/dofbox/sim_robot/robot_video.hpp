@@ -16,11 +16,13 @@
 // When the render thread falls behind by `queue_frames`, offer() waits: no frame is
 // ever dropped.
 //
-// Camera: the iso view of the photos (azimuth 120, elevation -25 deg), following the
-// robot's centre of mass (first-order lag, 0.5 s) at the distance that frames the
-// robot in its first pose. Overlay (top left): simulated time, the annotation (the
-// command: forwards / stop / backwards, a payload mass, ...), the root module's
-// displacement along x since the world was made ("moved").
+// Camera: from the front right above (azimuth 120, elevation -25 deg), following the
+// robot's centre of mass (first-order lag, 0.5 s) at the distance where the robot's
+// bounding box in its first pose fills 60 % of the frame. Overlay (top left, on a dark
+// translucent panel): simulated time, the annotation (the command: forwards / stop /
+// backwards, a payload mass, ...), and "centre of mass moved": the robot's centre of
+// mass displacement along x since the world was made, the quantity ex08-ex10 report
+// as the robot's displacement (RobotWorld::centre_of_mass_m).
 //
 // Ctrl-C: ffmpeg runs in a process group of its own, so the terminal's SIGINT does
 // not reach it; finish() after an interrupt still closes a playable file.
@@ -44,6 +46,11 @@ struct VideoOptions {
   std::string preset{"veryfast"}; // x264 preset
   int contact_sheet_frames{8};    // frames.png: this many evenly spaced frames (2 rows)
   int queue_frames{6};
+  /// Look (RenderOptions): MSAA samples, shadows, module labels. The defaults keep a
+  /// video at >= 30 frames per wall second on 2 cores without a GPU (bench_render).
+  int multisamples{4};
+  bool shadows{false};
+  bool module_labels{true};
   /// Added before the overlay lines (e.g. the exercise's name).
   std::string title;
 };
