@@ -94,31 +94,48 @@ int main(int argc, char** argv) {
   fmt::print("bench_render: inchworm, wave gait, {} x {}, {} frames/s of simulated time; load average {}\n", width,
              height, fps, load_average());
 
-  // (a) Rendering alone: the poses of a gait played for simulated_s, one every 1/30 s.
-  double best_render_fps = 0;
+  // (a) Rendering alone: the poses of a gait played for simulated_s, one every 1/30 s,
+  // with the look of the exercises' videos (VideoOptions' defaults) and, for the cost of
+  // each, with the photos' 4x multisampling and with shadows added.
   std::string gl;
-  for (int r = 0; r < repeats; ++r) {
-    RobotWorld world(robot, module);
-    play_gait_with_pd(world, gait, GaitDirection::forwards);
-    RenderOptions options;
-    options.width = width;
-    options.height = height;
-    RobotRenderer renderer(world.model(), options);
-    gl = renderer.gl_renderer();
-    const CameraView camera = renderer.photo_camera(PhotoView::iso);
-    const auto frames = static_cast<long>(simulated_s * fps);
-    const long steps_per_frame = std::lround(1.0 / (fps * world.timestep_s()));
-    double render_s = 0;
-    for (long f = 0; f < frames; ++f) {
-      for (long k = 0; k < steps_per_frame; ++k) world.step();
-      const auto start = std::chrono::steady_clock::now();
-      renderer.pose(world.data().qpos);
-      const RgbImage image = renderer.render(camera, "time\ncommand", "1.00 s\nforward");
-      render_s += seconds_since(start);
+  const VideoOptions video_look;
+  struct Look {
+    const char* name;
+    int multisamples;
+    bool shadows;
+  };
+  const Look looks[] = {{"the video's look", video_look.multisamples, video_look.shadows},
+                        {"as the photos, 4 samples", 4, video_look.shadows},
+                        {"with shadows", video_look.multisamples, true}};
+  for (const Look& look : looks) {
+    double best_render_fps = 0;
+    for (int r = 0; r < repeats; ++r) {
+      RobotWorld world(robot, module);
+      play_gait_with_pd(world, gait, GaitDirection::forwards);
+      RenderOptions options;
+      options.width = width;
+      options.height = height;
+      options.multisamples = look.multisamples;
+      options.shadows = look.shadows;
+      options.module_labels = video_look.module_labels;
+      RobotRenderer renderer(world.model(), options);
+      gl = renderer.gl_renderer();
+      const CameraView camera = renderer.photo_camera(PhotoView::iso);
+      const auto frames = static_cast<long>(simulated_s * fps);
+      const long steps_per_frame = std::lround(1.0 / (fps * world.timestep_s()));
+      double render_s = 0;
+      for (long f = 0; f < frames; ++f) {
+        for (long k = 0; k < steps_per_frame; ++k) world.step();
+        const auto start = std::chrono::steady_clock::now();
+        renderer.pose(world.data().qpos);
+        const RgbImage image = renderer.render(camera, "time\ncommand", "1.00 s\nforward");
+        render_s += seconds_since(start);
+      }
+      best_render_fps = std::max(best_render_fps, static_cast<double>(frames) / render_s);
     }
-    best_render_fps = std::max(best_render_fps, static_cast<double>(frames) / render_s);
+    fmt::print("  (a) render only ({}, {}: {} samples, shadows {}): {:.1f} frames/s\n", gl, look.name,
+               look.multisamples, look.shadows ? "on" : "off", best_render_fps);
   }
-  fmt::print("  (a) render only ({}): {:.1f} frames/s\n", gl, best_render_fps);
 
   // (b) Stepping with and without RobotVideo.
   double best_plain_s = 1e300;

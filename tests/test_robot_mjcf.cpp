@@ -4,6 +4,7 @@
 #include <memory>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -72,8 +73,54 @@ TEST_F(RobotMjcf, HingesAreLimitedWithArmatureAndContactsAreStiff) {
     EXPECT_FALSE(model->actuator_ctrllimited[a]);
   }
   for (int g = 0; g < model->ngeom; ++g) {
+    if (model->geom_contype[g] == 0 && model->geom_conaffinity[g] == 0) continue;  // drawn only
     EXPECT_DOUBLE_EQ(model->geom_solref[2 * g], 0.004);
     EXPECT_DOUBLE_EQ(model->geom_friction[3 * g], 0.6);
+  }
+}
+
+// The look (robot_look.hpp) is drawn only: every drawn geom is out of every contact and
+// the colliding geoms are the six module boxes and the floor, as before the look; the
+// drawn body of a module sits 1 mm inside its box, so two joined modules never draw a
+// face in the same plane (no z-fighting); each module carries its label site.
+TEST_F(RobotMjcf, TheLookNeitherCollidesNorOverlapsAndLabelsEveryModule) {
+  for (const RobotDescription* robot : {&inchworm_, &dog_}) {
+    ModelPtr model(load_mjcf_model(robot_mjcf(*robot, module_)));
+    int colliding = 0, drawn = 0;
+    for (int g = 0; g < model->ngeom; ++g) {
+      const bool collides = model->geom_contype[g] != 0 || model->geom_conaffinity[g] != 0;
+      colliding += collides ? 1 : 0;
+      if (model->geom_group[g] == 1) {
+        ++drawn;
+        EXPECT_FALSE(collides) << robot->name << " geom " << g;
+      }
+      if (collides && model->geom_bodyid[g] != 0) {
+        EXPECT_EQ(model->geom_group[g], 3) << "collision boxes are not drawn";
+      }
+    }
+    EXPECT_EQ(colliding, 7) << robot->name;
+    EXPECT_GT(drawn, 6 * 12) << robot->name << ": body, 10 connectors, plate or cap per module";
+    const double w = robot->geometry.width_m;
+    const double h = robot->geometry.height_m;
+    for (const RobotModule& m : robot->modules) {
+      const int box = mj_name2id(model.get(), mjOBJ_GEOM, (m.name + "_box").c_str());
+      ASSERT_GE(box, 0);
+      const int body = model->geom_bodyid[box];
+      int shells = 0;
+      for (int g = 0; g < model->ngeom; ++g) {
+        if (g == box || model->geom_bodyid[g] != body || model->geom_type[g] != mjGEOM_BOX || model->geom_group[g] != 1)
+          continue;
+        if (model->geom_size[3 * g + 2] < 0.01) continue;  // a mark, not the body
+        ++shells;
+        EXPECT_NEAR(model->geom_size[3 * g], w / 2 - 0.001, 1e-9);
+        EXPECT_NEAR(model->geom_size[3 * g + 1], w / 2 - 0.001, 1e-9);
+        EXPECT_NEAR(model->geom_size[3 * g + 2], h / 2 - 0.001, 1e-9);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(model->geom_pos[3 * g + k], model->geom_pos[3 * box + k], 1e-12);
+      }
+      EXPECT_EQ(shells, 1) << m.name;
+      const std::string label = fmt::format("label:{} 0x{:02x}", m.name, m.i2c_address);
+      EXPECT_GE(mj_name2id(model.get(), mjOBJ_SITE, label.c_str()), 0) << label;
+    }
   }
 }
 

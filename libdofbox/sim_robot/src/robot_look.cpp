@@ -99,7 +99,7 @@ std::string mjcf_look_sections() {
   std::string out;
   out += "  <visual>\n";
   out += "    <global offwidth=\"1920\" offheight=\"1080\"/>\n";
-  out += "    <quality shadowsize=\"4096\"/>\n";
+  out += "    <quality shadowsize=\"4096\" numslices=\"20\" numstacks=\"2\" numquads=\"1\"/>\n";
   out += "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.35 0.35 0.35\" specular=\"0.05 0.05 0.05\"/>\n";
   out += "  </visual>\n";
   out += "  <asset>\n";

@@ -527,7 +527,7 @@ void draw_label(const mjrContext& con, const std::string& text, double x, double
   const int h = con.charHeight + 6;
   const int left = std::clamp(static_cast<int>(std::lround(x)) - w / 2, 0, std::max(0, width - w));
   const int bottom = std::clamp(static_cast<int>(std::lround(y)) - h / 2, 0, std::max(0, height - h));
-  mjr_label(mjrRect{left, bottom, w, h}, mjFONT_NORMAL, text.c_str(), 0.08f, 0.08f, 0.10f, 0.78f, 1.0f, 1.0f,
+  mjr_label(mjrRect{left, bottom, w, h}, mjFONT_NORMAL, text.c_str(), 0.08f, 0.08f, 0.10f, 0.65f, 1.0f, 1.0f,
             1.0f, &con);
 }
 
@@ -578,7 +578,7 @@ void RobotRenderer::draw_overlay(const std::string& left, const std::string& rig
   const int h = pad + static_cast<int>(rows) * line + pad / 2;
   const int margin = pad;
   const mjrRect panel{margin, options_.height - margin - h, w, h};
-  mjr_rectangle(panel, 0.04f, 0.05f, 0.07f, 0.72f);  // leaves the viewport on the panel
+  mjr_rectangle(panel, 0.04f, 0.05f, 0.07f, 0.8f);  // leaves the viewport on the panel
   for (std::size_t r = 0; r < rows; ++r) {
     const double y = static_cast<double>(h - pad - static_cast<int>(r + 1) * line + pad / 2) / h;
     if (r < keys.size()) {

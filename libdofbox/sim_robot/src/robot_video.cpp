@@ -242,7 +242,7 @@ struct RobotVideo::Impl {
           CameraView direction;
           direction.azimuth_deg = 120.0;
           direction.elevation_deg = -25.0;
-          camera = renderer->framed_camera(direction, 0.6);
+          camera = renderer->framed_camera(direction, 0.7);
         } else {
           // Follow the robot: first-order lag of 0.5 s on the horizontal position.
           const double a = 1.0 - std::exp(-(1.0 / options.fps) / 0.5);

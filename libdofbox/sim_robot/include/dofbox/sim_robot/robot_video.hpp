@@ -18,7 +18,7 @@
 //
 // Camera: from the front right above (azimuth 120, elevation -25 deg), following the
 // robot's centre of mass (first-order lag, 0.5 s) at the distance where the robot's
-// bounding box in its first pose fills 60 % of the frame. Overlay (top left, on a dark
+// bounding box in its first pose fills 70 % of the frame. Overlay (top left, on a dark
 // translucent panel): simulated time, the annotation (the command: forwards / stop /
 // backwards, a payload mass, ...), and "centre of mass moved": the robot's centre of
 // mass displacement along x since the world was made, the quantity ex08-ex10 report
@@ -47,8 +47,10 @@ struct VideoOptions {
   int contact_sheet_frames{8};    // frames.png: this many evenly spaced frames (2 rows)
   int queue_frames{6};
   /// Look (RenderOptions): MSAA samples, shadows, module labels. The defaults keep a
-  /// video at >= 30 frames per wall second on 2 cores without a GPU (bench_render).
-  int multisamples{4};
+  /// video at >= 30 frames per wall second on 2 cores without a GPU: llvmpipe's
+  /// multisampling (any number of samples) and shadows each cost a multiple of the
+  /// frame (bench_render (a)), so the video has neither; photos and film strips do.
+  int multisamples{0};
   bool shadows{false};
   bool module_labels{true};
   /// Added before the overlay lines (e.g. the exercise's name).
