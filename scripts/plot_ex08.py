@@ -125,6 +125,7 @@ def sequence_figure(run, names, s, period, label):
     row = (z_top - z_bottom) + 40.0
     x_all = np.concatenate([c["corners"][:, 0] for p in poses for c in p])
     fig, ax = pc.figure(figsize=(9, 1.0 + 0.011 * row * len(phases)))
+    contact_labelled = False
     for k, (ph, pose) in enumerate(zip(phases, poses)):
         off = -k * row
         ax.axhline(off, color="0.55", lw=0.8)
@@ -136,7 +137,8 @@ def sequence_figure(run, names, s, period, label):
             low = box[box[:, 1] - off < CONTACT_MM]
             if len(low):
                 ax.plot(low[:, 0], np.full(len(low), off - 4.0), "k^", ms=5,
-                        label="floor contact" if k == 0 and j == 0 else None)
+                        label=None if contact_labelled else "floor contact")
+                contact_labelled = True
         # Joined modules: a point (end or hinge) of one close to a point of the next.
         for j in range(len(pose)):
             for jj in range(j + 1, len(pose)):
@@ -160,8 +162,10 @@ def sequence_figure(run, names, s, period, label):
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("z [mm] (each row on its own floor line)")
     ax.set_aspect("equal")
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
-    fig.tight_layout(rect=(0, 0.03, 1, 1))
+    ax.plot([], [], "k-", lw=1.5, label="joined modules")
+    fig.tight_layout(rect=(0, 0.03, 0.82, 1))
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=7, loc="upper left", bbox_to_anchor=(0.83, 0.95),
+               frameon=False)
     pc.save(fig, run, f"sequence_{label}")
 
 

@@ -6,12 +6,14 @@
 #include "dofbox/protocols/joint_trajectory_check.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dofbox/sim_robot/robot_renderer.hpp"
 #include "results_test_support.hpp"
 #include "robot_exercise_support.hpp"
 
@@ -115,6 +117,15 @@ TEST(JointTrajectoryCheck, QuickRunOfTheShippedGaitReportsEveryExceedanceByTheMa
   EXPECT_EQ(s["results"]["max_shaft_torque"]["value"].get<double>(), std::abs(c.max_shaft.torque_Nm));
   EXPECT_EQ(s["results"]["torque_exceedances"]["value"].get<double>(), static_cast<double>(c.exceedances.size()));
   EXPECT_EQ(s["results"]["torque_limit"]["value"].get<double>(), c.torque_limit_Nm());
+  // The movement sequence as film strips, also with --no-video: nine tiles in 3 x 3.
+  for (const char* direction : {"forwards", "backwards"}) {
+    const auto strip = dir.path() / "ex08_joint_trajectory" / "figures" / fmt::format("film_strip_{}.png", direction);
+    ASSERT_TRUE(std::filesystem::exists(strip)) << printed;
+    const RgbImage img = read_png(strip);
+    EXPECT_EQ(img.width, 3 * 640 + 4 * 4);
+    EXPECT_EQ(img.height, 3 * 300 + 4 * 4);
+    EXPECT_GT(image_statistics(img).sd, 10.0);
+  }
 }
 
 TEST(JointTrajectoryCheck, AGaitBeyondTheRatingFailsAndNamesTheJointAndTime) {
