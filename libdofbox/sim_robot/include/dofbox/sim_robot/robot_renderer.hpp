@@ -133,7 +133,8 @@ class RobotRenderer {
 };
 
 /// Photo of a robot in its zero pose: generates the world for `mjcf`, renders `view`
-/// at width x height with shadows and multisampling. Throws RenderUnavailable.
+/// at width x height with shadows, 4x multisampling, module labels and the scale bar,
+/// framed by photo_camera(view). Throws RenderUnavailable.
 RgbImage photograph_mjcf(const std::string& mjcf, PhotoView view, int width = 1280, int height = 720);
 
 /// Mean and standard deviation of an image's luminance (0..255), and the fraction of
