@@ -1,9 +1,9 @@
-# The library is ten components, each a folder with its own include root
+# The library is eleven components, each a folder with its own include root
 # (<component>/include/dofbox/<component>/...) and its own target dofbox::<component>.
 # A component sees only the include roots of the components it links, so an include
 # against the allowed direction (docs/architecture.md) fails to compile:
 #
-#   base -> module -> analysis, results -> bus -> robot -> sim -> sim_robot -> lab -> protocols
+#   base -> module -> analysis, results -> bus -> robot -> sim -> sim_robot -> lab -> protocols -> dashboard
 #   (and robot -> analysis: a robot's odometry; analysis -> sim_robot, privately)
 #
 # Third-party libraries are linked PRIVATE wherever no public header needs them, so
@@ -93,7 +93,7 @@ dofbox_component(sim_robot
 dofbox_component(lab
   SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_streaming.cpp position_moves.cpp
           protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp robot_wait_clock.cpp
-          upstream_input.cpp
+          upstream_input.cpp register_values.cpp
   PUBLIC dofbox::bus dofbox::results dofbox::robot CLI11::CLI11
   PRIVATE dofbox::sim_robot)
 
@@ -103,11 +103,18 @@ dofbox_component(protocols
           resolution_exercise.cpp robot_design_report.cpp robot_speed_run.cpp step_response_exercise.cpp transfer_function_exercise.cpp
   PUBLIC dofbox::lab dofbox::analysis dofbox::sim dofbox::sim_robot)
 
+# The dashboard (`dofbox dashboard`): the page's HTTP + WebSocket server (Boost.Beast,
+# header-only, on Asio: only in its sources) and the bus side it drives.
+dofbox_component(dashboard
+  SOURCES dashboard_bench.cpp dashboard_messages.cpp dashboard_server.cpp step_model.cpp
+  PUBLIC dofbox::protocols
+  PRIVATE Boost::system)
+
 # The umbrella: everything, for the exercises, tools and tests.
 add_library(dofbox INTERFACE)
 add_library(dofbox::dofbox ALIAS dofbox)
 set_target_properties(dofbox PROPERTIES EXPORT_NAME dofbox)
-target_link_libraries(dofbox INTERFACE dofbox::protocols dofbox::sim_robot dofbox::mujoco)
+target_link_libraries(dofbox INTERFACE dofbox::protocols dofbox::dashboard dofbox::sim_robot dofbox::mujoco)
 set_property(GLOBAL APPEND PROPERTY DOFBOX_COMPONENTS dofbox)
 
 # Enforcement of the bench side: every public header of bus and lab (except the

@@ -46,14 +46,28 @@ for p in "${packages[@]}"; do
   case "$installed" in *" $p "*) ;; *) missing+=("$p") ;; esac
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
-fi
-
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+else
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The dashboard's live plots (dofbox dashboard): uPlot, a small plotting library made for
+# time series, from the npm registry (Debian does not package it), pinned, into a
+# git-ignored folder of the data that the dashboard serves itself: the page needs no
+# network. npm comes with Node.js; Debian's npm package is only installed when neither is.
+uplot_version=1.6.32
+vendor="$(cd "$(dirname "$0")/.." && pwd)/data/dashboard/vendor"
+if ! grep -qs "\"version\": \"$uplot_version\"" "$vendor/node_modules/uplot/package.json"; then
+  if ! command -v npm > /dev/null; then
+    $SUDO apt-get update -qq
+    $SUDO apt-get install -y -qq --no-install-recommends npm
+  fi
+  echo "install-deps: uPlot $uplot_version (npm registry) into $vendor"
+  npm install --prefix "$vendor" --no-audit --no-fund --loglevel=error "uplot@$uplot_version"
+fi

@@ -34,6 +34,7 @@
 #include "dofbox/base/interrupt.hpp"
 #include "dofbox/bus/module_bus.hpp"
 #include "dofbox/bus/module_commands.hpp"
+#include "dofbox/dashboard/dashboard.hpp"
 #include "dofbox/module/module_parameters.hpp"
 #include "dofbox/module/register_map.hpp"
 
@@ -186,7 +187,6 @@ class Session {
     }
   }
 
- private:
   static BenchOptions bench_options(const GlobalOptions& g) {
     BenchOptions b;
     b.port = g.port;
@@ -199,6 +199,7 @@ class Session {
     return b;
   }
 
+ private:
   const GlobalOptions& g_;
   BenchConnection bench_;
   std::set<std::uint8_t> touched_;
@@ -438,6 +439,8 @@ int main(int argc, char** argv) {
   bool markdown = false;
   auto* registers = app.add_subcommand("registers", "list the register map");
   registers->add_flag("--markdown", markdown, "print the table of docs/registers.md");
+  DashboardOptions dashboard_options;
+  auto* dashboard = add_dashboard_command(app, dashboard_options);
   if (auto code = parse_command_line(app, argc, argv)) return *code;
 
   // Everything the user typed is checked before the bench is opened: nothing is sent
@@ -473,6 +476,10 @@ int main(int argc, char** argv) {
   }
 
   install_interrupt_handlers();
+  if (dashboard->parsed()) {
+    dashboard_options.watchdog_ms = g.watchdog_ms.value_or(kDefaultWatchdogMs);
+    return run_dashboard(Session::bench_options(g), dashboard_options);
+  }
   std::optional<Session> session;
   try {
     session.emplace(g);
