@@ -30,6 +30,7 @@ const state = {
   lastStep: null,
   registers: {},
   log: [],
+  logDirty: false,
   controller: false,
   connected: false,
   closed: false,
@@ -40,14 +41,24 @@ const state = {
 
 const $ = (id) => document.getElementById(id);
 
+// The list on screen is redrawn with the plots, not per message: a flood of refusals
+// must not keep the page from reading its socket (the server would take it as gone).
 function log(text, refused) {
   state.log.push({text, refused: !!refused});
-  const li = document.createElement("li");
-  li.textContent = text;
-  if (refused) li.className = "refused";
+  state.logDirty = true;
+}
+
+function drawLog() {
+  if (!state.logDirty) return;
+  state.logDirty = false;
   const list = $("messages");
-  list.appendChild(li);
-  while (list.children.length > 200) list.removeChild(list.firstChild);
+  list.textContent = "";
+  for (const entry of state.log.slice(-100)) {
+    const li = document.createElement("li");
+    li.textContent = entry.text;
+    if (entry.refused) li.className = "refused";
+    list.appendChild(li);
+  }
   list.scrollTop = list.scrollHeight;
 }
 
@@ -114,6 +125,7 @@ function windowData() {
 }
 
 function redraw() {
+  drawLog();
   if (!state.paused && state.modules.length > 0) {
     const d = windowData();
     state.shown = d;
@@ -244,11 +256,12 @@ function onMessage(event) {
     return;
   }
   state.messagesReceived++;
-  if ((msg.type === "reply" || msg.type === "refused") && msg.id != null && state.pending.has(msg.id)) {
+  if (msg.id != null && state.pending.has(msg.id)) {
+    // The answer to one of our requests: its sender shows it (replies, refusals).
     const resolve = state.pending.get(msg.id);
     state.pending.delete(msg.id);
     resolve(msg);
-    return;
+    if (msg.type === "reply" || msg.type === "refused") return;
   }
   switch (msg.type) {
     case "samples": onSamples(msg); break;

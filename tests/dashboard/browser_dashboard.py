@@ -45,12 +45,11 @@ class Browser:
         to_chrome_r, self.to_chrome = os.pipe()
         self.from_chrome, from_chrome_w = os.pipe()
 
-        def child_fds():
-            os.dup2(to_chrome_r, 3)
-            os.dup2(from_chrome_w, 4)
-
-        self.proc = subprocess.Popen([exe, *FLAGS, f"--user-data-dir={self.profile}", "about:blank"],
-                                     pass_fds=(to_chrome_r, from_chrome_w), preexec_fn=child_fds,
+        # Chromium reads the protocol on fd 3 and writes on fd 4: the shell puts the
+        # pipes' ends there and becomes Chromium.
+        command = [exe, *FLAGS, f"--user-data-dir={self.profile}", "about:blank"]
+        self.proc = subprocess.Popen(["/bin/sh", "-c", f'exec "$@" 3<&{to_chrome_r} 4>&{from_chrome_w}', "sh", *command],
+                                     pass_fds=(to_chrome_r, from_chrome_w),
                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(to_chrome_r)
         os.close(from_chrome_w)
@@ -122,9 +121,9 @@ class Page:
 def registers(page, module):
     """The module's registers as the server reads them back (a fresh refresh)."""
     reply = page.js("window.dashboard.send({type: 'refresh'})")
-    if reply.get("type") != "reply":
-        fail(f"refresh refused: {reply}")
-    return json.loads(reply["text"])["modules"][module]
+    if reply.get("type") != "registers":
+        fail(f"refresh: {reply}")
+    return reply["modules"][module]
 
 
 def set_through_the_page(page, register, value):
@@ -143,6 +142,7 @@ def set_through_the_page(page, register, value):
 def full_check(url, ex05_summary, screenshot):
     ex05 = json.load(open(ex05_summary))["results"]
     gains = {k: int(ex05[k]["value"]) for k in ("KP", "KpDivPos", "KD", "KdDivPos")}
+    plant_k = ex05["plant_K"]["value"]  # counts / (PWM s)
     browser = Browser()
     try:
         page = Page(browser, url)
@@ -170,13 +170,13 @@ def full_check(url, ex05_summary, screenshot):
         if canvases < 4:
             fail(f"expected a canvas per plot (4), found {canvases}")
         # CSV export of what is on screen.
-        csv = page.js("window.dashboard.csvText()").splitlines()
+        csv_text, shown_rows = page.js("[window.dashboard.csvText(), window.dashboard.state.shown.t.length]")
+        csv = csv_text.splitlines()
         header = csv[0].split(",")
         if header[0] != "time_s" or len(header) != 1 + 4 * 6 or "0x10_position_deg" not in header:
             fail(f"CSV header: {header}")
         if len(csv) < 10 or any(len(line.split(",")) != len(header) for line in csv[1:]):
             fail(f"CSV: {len(csv)} lines, or rows of the wrong width")
-        shown_rows = page.js("window.dashboard.state.shown.t.length")
         if len(csv) - 1 != shown_rows:
             fail(f"CSV has {len(csv) - 1} rows, the screen shows {shown_rows} samples")
         # Pause freezes the plots while samples keep arriving.
@@ -211,8 +211,12 @@ def full_check(url, ex05_summary, screenshot):
         model_text = page.js("document.getElementById('rise-model').textContent")
         rise_ms = float(rise_text.split()[0])
         model_ms = float(model_text.split()[0])
-        if not 5.0 < rise_ms < 60.0:
-            fail(f"rise time {rise_text}: not a 15 Hz loop's (about 23 ms)")
+        # A hand bound, independent of the simulation: 80 % of the step cannot be
+        # covered faster than at full PWM (127) on a plant twice as fast as ex05's.
+        step_counts = round(10.0 / (90.0 / 768))
+        fastest_ms = 1e3 * 0.8 * step_counts / (2 * plant_k * 127)
+        if not fastest_ms < rise_ms < 400.0:
+            fail(f"rise time {rise_text}: outside [{fastest_ms:.1f} ms (full PWM, plant 2 x ex05's), 400 ms (the recording)]")
         if abs(rise_ms - model_ms) > 0.5 * model_ms:
             fail(f"rise time {rise_text} far from the model's {model_text}")
         status = page.js("document.getElementById('step-status').textContent")

@@ -220,7 +220,10 @@ std::string DashboardBench::execute(const DashboardRequest& request) {
           if (hooks_.publish) hooks_.publish(registers_message());
           return reply_message(request.id, text);
         } else {
-          return reply_message(request.id, registers_message());
+          // The registers themselves are the reply (with the request's id).
+          auto j = json::parse(registers_message());
+          j["id"] = request.id ? json(*request.id) : json(nullptr);
+          return j.dump();
         }
       },
       request.what);

@@ -474,7 +474,7 @@ int bus_thread(const BenchOptions& bench_options, const DashboardOptions& option
       }
       json h = json::array();
       for (const auto& p : holders) h.push_back({{"pid", p.pid}, {"name", p.name}});
-      const std::string text = fmt::format("{} is taken: {}", bench_options.port, message);
+      const std::string& text = message;
       hub.set_state(json{{"type", "port"}, {"state", "busy"}, {"port", bench_options.port}, {"text", text},
                          {"holders", h}}.dump(-1, ' ', false, json::error_handler_t::replace),
                     false, {}, text);

@@ -22,7 +22,7 @@
 namespace dofbox {
 
 /// A page that answers no ping for this long is taken as gone: motors off.
-inline constexpr double kPageTimeout_s = 3.0;
+inline constexpr double kPageTimeout_s = 5.0;
 
 struct DashboardOptions {
   std::string listen_address{"127.0.0.1"};  ///< anything but loopback prints a warning

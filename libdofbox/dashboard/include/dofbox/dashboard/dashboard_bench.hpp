@@ -75,7 +75,8 @@ class DashboardBench {
   void sample();
 
   /// Carries out a checked request; returns the reply for the page that asked (the
-  /// registers and step results are published too). Throws RefusedRequest when the
+  /// registers and step results are published too; a refresh's reply is the
+  /// "registers" message itself, with the request's id). Throws RefusedRequest when the
   /// module's own limits refuse it (nothing was sent), BusError when the bus fails.
   std::string execute(const DashboardRequest& request);
 
