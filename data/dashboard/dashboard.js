@@ -90,6 +90,12 @@ function makeCharts() {
 
 function onSamples(msg) {
   const n = msg.t.length;
+  // A gap in the samples (a step experiment reads only its module) is drawn as a gap.
+  const last = state.t.length ? state.t[state.t.length - 1] : null;
+  if (last !== null && n > 0 && msg.t[0] - last > 0.25) {
+    state.t.push((last + msg.t[0]) / 2);
+    for (const m of state.modules) for (const q of QUANTITIES) state.series[m][q.key].push(null);
+  }
   for (const t of msg.t) state.t.push(t);
   for (const m of state.modules) {
     const src = msg.modules[m];

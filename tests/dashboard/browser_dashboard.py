@@ -280,8 +280,13 @@ def full_check(url, ex05_summary, screenshot):
             fail(f"bad input changed the module: {changed}")
 
         if screenshot:
-            page.js("window.scrollTo(0, 0)")
+            # The whole page, the step response included.
+            height = page.js("Math.ceil(document.documentElement.scrollHeight)")
+            browser.call("Emulation.setDeviceMetricsOverride", page.session, width=1280, height=min(height, 1600),
+                         deviceScaleFactor=1, mobile=False)
+            time.sleep(0.5)
             shot = browser.call("Page.captureScreenshot", page.session, format="png")["data"]
+            browser.call("Emulation.clearDeviceMetricsOverride", page.session)
             with open(screenshot, "wb") as f:
                 f.write(base64.b64decode(shot))
 
