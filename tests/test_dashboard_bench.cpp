@@ -126,17 +126,19 @@ TEST(DashboardBench, AStepIsMeasuredAndDrawnWithTheModelsPrediction) {
   DashboardOnTheSimulatedBench d;
   program_gains(d.bench.bus(), 0x10, d.designed_gains());
   const std::string reply = d.run(R"({"type":"step","id":4,"module":"0x10","size":"10deg","duration":"0.4s"})");
-  EXPECT_THAT(reply, HasSubstr("step of 10 deg on module 0x10: rise time"));
+  EXPECT_THAT(reply, HasSubstr("step of 9.96 deg on module 0x10: rise time"));  // 85 counts
   const auto results = d.of_type("step_result");
   ASSERT_EQ(results.size(), 1u);
   const auto& r = results[0];
   EXPECT_EQ(r["status"], "ok") << r["reasons"].dump();
   const double rise = r["measured"]["rise_time_s"].get<double>();
   const double model_rise = r["predicted"]["rise_time_s"].get<double>();
-  // A 15 Hz loop: tau = 1 / (2 pi 15 Hz) = 10.6 ms, a first-order rise time 2.2 tau = 23 ms.
-  EXPECT_GT(rise, 0.005);
-  EXPECT_LT(rise, 0.06);
-  EXPECT_NEAR(rise, model_rise, 0.5 * model_rise);
+  // A hand bound: 80 % of 85 counts cannot go faster than at full PWM (127) on a plant
+  // twice as fast as the model's (K counts per PWM second); the step saturates the PWM.
+  const double fastest_s = 0.8 * 85 / (2 * d.dash->model().plant.K * 127);
+  EXPECT_GT(rise, fastest_s);
+  EXPECT_LT(rise, 0.4);
+  EXPECT_NEAR(rise, model_rise, 0.3 * model_rise);
   EXPECT_EQ(r["time_s"].size(), r["position_deg"].size());
   EXPECT_EQ(r["time_s"].size(), r["predicted_deg"].size());
   EXPECT_NEAR(r["target_deg"].get<double>() - r["start_deg"].get<double>(), 10.0, 1.0);

@@ -77,10 +77,11 @@ TEST(StepModel, ThePredictionIsTheFirmwaresPdOnTheModelAndMeetsItsDesign) {
   const PidGains gains = quantise_pd(design_pd_sampled(m.plant, PdSpec{}), m.tick_period_s);
   // A small step stays linear: the design's 15 Hz and 15 % hold (first-order estimate
   // of the step: f = 1 / (2 pi tau63), with some reserve for the quantisation).
-  const StepPrediction p = predict_step(m, gains, 20.0, 128.0, 0.4);
+  // A 2-count step: (Kp + Kp Td / h) x 2 stays below the PWM limit.
+  const StepPrediction p = predict_step(m, gains, 2.0, 128.0, 0.4);
   EXPECT_LE(p.metrics.overshoot_pct, 16.0);
   EXPECT_GT(p.metrics.bandwidth_Hz, 10.0);
-  EXPECT_NEAR(p.position_counts.back(), 20.0, 0.5);
+  EXPECT_NEAR(p.position_counts.back(), 2.0, 0.5);  // the integer PD rests within a count
   // A PWM limit of 20 slows a large step down: a longer rise time.
   const StepPrediction limited = predict_step(m, gains, 500.0, 20.0, 1.0);
   const StepPrediction free = predict_step(m, gains, 500.0, 128.0, 1.0);
