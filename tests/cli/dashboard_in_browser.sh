@@ -50,9 +50,16 @@ wait_for_url "$tmp/any.out" "$any" > /dev/null
 sleep 0.2
 grep -q "WARNING: the dashboard listens on 0.0.0.0" "$tmp/any.out.err" || fail "no warning for 0.0.0.0: $(cat "$tmp/any.out.err")"
 kill -TERM "$any"; wait "$any" 2>/dev/null || true
-rc=0; out=$("$BIN/dofbox" dashboard --listen nowhere 2>&1) || rc=$?
-[ "$rc" -eq 2 ] || fail "--listen nowhere: exit $rc, expected 2: $out"
-expect_contains "$out" "--listen nowhere: not an IP address" "a bad --listen"
+for args in "--listen nowhere|--listen nowhere: not an IP address" "--rate 0|--rate: 0 is outside 1 .. 500 Hz" \
+            "--http-port 70000|--http-port: 70000 is outside 0 .. 65535"; do
+  rc=0; out=$("$BIN/dofbox" --watchdog-ms 500 dashboard ${args%%|*} 2>&1) || rc=$?
+  [ "$rc" -eq 2 ] || fail "dashboard ${args%%|*}: exit $rc, expected 2: $out"
+  expect_contains "$out" "${args#*|}" "dashboard ${args%%|*}"
+  [ "$(wc -l <<<"$out")" -eq 1 ] || fail "dashboard ${args%%|*}: not one line: $out"
+done
+rc=0; out=$("$BIN/dofbox" --watchdog-ms 0 dashboard 2>&1) || rc=$?
+[ "$rc" -eq 2 ] || fail "dashboard --watchdog-ms 0: exit $rc, expected 2: $out"
+expect_contains "$out" "the dashboard drives motors only with the watchdog armed" "--watchdog-ms 0"
 
 # A port another program holds: the page names the holder, and the bench opens once it is gone.
 start_sim --seed 3
