@@ -12,5 +12,6 @@ using namespace dofbox;
 int main(int argc, char** argv) {
   ExerciseCli cli("ex07_robot_design", "Exercise 7: robot design (mass, centre of gravity, footprint, static torques)",
                   ExerciseBench::robot_model);
+  cli.unlist("--no-video");  // photos, no video: accepted (scripts pass it to every robot program), not listed
   return run_exercise(cli, argc, argv, [](Exercise& exercise) { run_robot_design_report(exercise); });
 }

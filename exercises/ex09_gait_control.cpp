@@ -1,8 +1,8 @@
 // Exercise 9 (handout 5.5.1.4): control the robot over the bus. Streams the gait's
 // setpoints to every module at the rate the bus allows (dofbox/lab/gait_streaming.hpp:
 // every setpoint write and position read of a cycle in one batch), forwards, backwards
-// or stopped. Non-interactive: --run forward:N,backward:M,stop:S (N, M periods; S
-// seconds). Interactive (no --run): type f (forwards), b (backwards), s (stop), q (quit)
+// or stopped. Non-interactive: --plan forward:N,backward:M,stop:S (N, M periods; S
+// seconds). Interactive (no --plan): type f (forwards), b (backwards), s (stop), q (quit)
 // + Enter. Ctrl-C turns every motor off. Against hardware with --port; without, the
 // simulated robot (RobotBench behind a pseudo-terminal, simulated time) - the same road.
 #include <iostream>
@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
                   ExerciseBench::robot);
   std::string plan;
   cli.app()
-      .add_option("--run", plan, "non-interactive plan, e.g. forward:2,backward:2,stop:1 (periods; stop in s)")
+      .add_option("--plan,--run", plan,
+                  "non-interactive plan, e.g. forward:2,backward:2,stop:1 (periods; stop in s); --run is its old name")
       ->check([](const std::string& text) {  // a bad plan is a usage error (exit 2)
         try {
           parse_gait_plan(text, 1.0);

@@ -52,7 +52,8 @@ dofbox_component(results
 
 dofbox_component(bus
   SOURCES bus_errors.cpp devantech_adapter.cpp i2c_address.cpp i2c_dev_transport.cpp module_bus.cpp module_commands.cpp
-          port_holders.cpp serial_transport.cpp translator_client.cpp translator_codec.cpp transport.cpp wire_time.cpp
+          dialect_description.cpp dialect_identification.cpp port_holders.cpp serial_transport.cpp translator_client.cpp
+          translator_codec.cpp transport.cpp wire_time.cpp
   PUBLIC dofbox::module
   PRIVATE Boost::system)
 

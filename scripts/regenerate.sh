@@ -4,7 +4,7 @@
 # kits (one seed each, e.g. one per student group) under OUT/kit-01 ... OUT/kit-NN.
 #
 #   scripts/regenerate.sh [--bin DIR] [--out DIR] [--kits N] [--seed S] [--jobs N]
-#                         [--quick] [--no-plots] [--only NN,..] [--print-jobs | --table]
+#                         [--quick] [--no-plots] [--video] [--only NN,..] [--print-jobs | --table]
 #
 # --jobs N exercise processes at a time (default: the number of cores); independent
 # kits run concurrently, and so do a kit's independent exercises (only the results
@@ -14,12 +14,13 @@
 # (for GNU parallel --sshlogin or a batch job array); --table prints the table of kits
 # already regenerated into OUT. --only 01 reruns ex01 and what reads it (ex04-ex06);
 # ex04-ex06 always read the simulated run just written (--from simulated). A result
-# whose summary says "interrupted" is shown as such, not ok. Usage errors exit 2.
-# Details: scripts/regenerate.py.
+# whose summary says "interrupted" is shown as such, not ok. --video: ex08-ex11 also
+# write video.mp4 (off by default: about 1 s of wall time per simulated second,
+# bench/README.md). Usage errors exit 2. Details: scripts/regenerate.py.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 case "${1:-}" in
-  -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
 esac
 # The scheduler needs only Python's standard library (the figures find their own
 # interpreter with matplotlib through python_with_matplotlib.sh).

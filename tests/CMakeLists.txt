@@ -15,6 +15,11 @@ foreach(script ${DOFBOX_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 endforeach()
 
+# The shell blocks of README.md and docs/*.md marked runnable (<!-- runnable -->) run and
+# print what the docs say they print.
+add_test(NAME docs.runnable_blocks
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_runner.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+
 # The components' direction is enforced by the build (docs/architecture.md): this
 # translation unit of "bus" includes a header of "sim" and must fail to compile for
 # want of the header.

@@ -488,8 +488,8 @@ int main(int argc, char** argv) {
       ->check(integer_in_range(1, 16))
       ->capture_default_str();
   app.add_option("--seed", o.seed, "module i is drawn with seed + i")->check(seed_range())->capture_default_str();
-  app.add_option("--dialect", o.dialect, "translator dialect: checked, usb-iss (= devantech), usb-i2c (Devantech adapters emulated)")
-      ->check(CLI::IsMember(known_dialects()))
+  app.add_option("--dialect", o.dialect, dialect_choices_text() + " (Devantech adapters emulated)")
+      ->check(dialect_check())
       ->capture_default_str();
   app.add_option("--firmware", o.firmware,
                  "usb-iss / usb-i2c: firmware the emulated adapter reports (USB-ISS before 5: no I2C_TEST; "

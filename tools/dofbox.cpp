@@ -9,6 +9,7 @@
 // beyond the module's pwm_limit are refused; a command that enables a motor arms the
 // module's watchdog first (--watchdog-ms, default 500), so a motor never runs on
 // after the program that started it went away.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -22,9 +23,11 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "dofbox/lab/bench_connection.hpp"
 #include "dofbox/bus/bus_errors.hpp"
+#include "dofbox/bus/dialect_identification.hpp"
 #include "dofbox/bus/i2c_address.hpp"
 #include "dofbox/bus/i2c_dev_transport.hpp"
 #include "dofbox/base/errors.hpp"
@@ -372,6 +375,59 @@ int cmd_registers(bool markdown) {
   return 0;
 }
 
+/// Tries every known dialect on the port with reads only; 0 when one answered.
+int cmd_identify(const GlobalOptions& g, bool dialect_given) {
+  std::vector<std::string> dialects = identification_candidates();
+  if (dialect_given && std::find(dialects.begin(), dialects.end(), g.dialect) == dialects.end()) {
+    dialects.insert(dialects.begin(), g.dialect);
+  }
+  IdentifyOptions options;
+  options.timeout_ms = std::max(g.timeout_ms, 200.0);
+  options.force_port = g.force_port;
+  fmt::print("identify {}: {} dialects, {} ms per answer; adapter commands and reads only, nothing is written to a "
+             "module\n",
+             g.port, dialects.size(), options.timeout_ms);
+  std::fflush(stdout);
+  const std::vector<DialectTrial> trials = identify_dialects(g.port, dialects, options);
+  constexpr std::size_t kShownExchanges = 4;
+  std::vector<std::string> answered;
+  for (const DialectTrial& t : trials) {
+    fmt::print("\n{}: {}: {}\n", t.dialect, to_string(t.outcome), t.finding);
+    for (std::size_t i = 0; i < t.exchanges.size() && i < kShownExchanges; ++i) {
+      const WireExchange& x = t.exchanges[i];
+      fmt::print("  {}: sent {:02X}, received {}\n", x.what, fmt::join(x.sent, " "),
+                 x.received.empty() ? std::string("nothing") : fmt::format("{:02X}", fmt::join(x.received, " ")));
+    }
+    if (t.exchanges.size() > kShownExchanges) {
+      fmt::print("  ... and {} more exchanges\n", t.exchanges.size() - kShownExchanges);
+    }
+    if (t.outcome == DialectTrial::Outcome::answered) answered.push_back(t.dialect);
+  }
+  if (!answered.empty()) {
+    fmt::print("\nresult: the box on {} speaks {}: give every program --port {} --dialect {}\n", g.port,
+               fmt::join(answered, " and "), g.port, answered.front());
+    return 0;
+  }
+  const bool anything = std::any_of(trials.begin(), trials.end(),
+                                    [](const DialectTrial& t) { return t.outcome != DialectTrial::Outcome::silent; });
+  fmt::print("\nresult: no known dialect answered on {}. What to try next:\n", g.port);
+  if (anything) {
+    fmt::print("  - something answers, but in no dialect the toolkit knows (the bytes above): ask the teaching "
+               "assistant for the course box's dialect file, or write one (docs/protocol.md, \"Describing a "
+               "translator in a file\"), then: dofbox --port {} --dialect FILE identify\n",
+               g.port);
+    fmt::print("  - a wrong baud rate garbles every byte: the file's [line] baud must be the box's\n");
+  } else {
+    fmt::print("  - nothing answered at all: is the box powered, and is this its port? (ls -l /dev/serial/by-id/; "
+               "unplug and replug, and see which port disappears)\n");
+    fmt::print("  - the box may need its own dialect: ask the teaching assistant for its dialect file "
+               "(docs/protocol.md, \"Describing a translator in a file\")\n");
+  }
+  fmt::print("  - no module powered on the I2C side still lets a translator answer: the dialect is found first, "
+             "the modules second\n");
+  return kExitError;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -383,8 +439,8 @@ int main(int argc, char** argv) {
   GlobalOptions g;
   app.add_option("--port,-p", g.port, "serial port of the translator (/dev/ttyUSB0, COM3, a dofbox-sim link) or a Linux I2C bus (/dev/i2c-1)")
       ->check(non_empty("a serial port"));
-  app.add_option("--dialect", g.dialect, "translator dialect: checked, usb-iss (= devantech), usb-i2c")
-      ->check(CLI::IsMember(known_dialects()))
+  app.add_option("--dialect", g.dialect, dialect_choices_text())
+      ->check(dialect_check())
       ->capture_default_str();
   app.add_option("--address,-a", g.address, "I2C address of the module (get, set, dump, gains), 0x08..0x77")
       ->check(i2c_address_check())
@@ -405,6 +461,8 @@ int main(int argc, char** argv) {
                  "arm the module watchdog (ms, 0 = off); default 500 for commands that enable a motor")
       ->check(in_range(1e3 * watchdog.to_si(watchdog.min), 1e3 * watchdog.to_si(watchdog.max), "ms"));
 
+  auto* identify = app.add_subcommand(
+      "identify", "which dialect the box on --port speaks: tries each known one with reads only, shows the bytes");
   auto* scan = app.add_subcommand("scan", "list the modules on the bus");
   std::string reg_name;
   std::string value;
@@ -447,6 +505,14 @@ int main(int argc, char** argv) {
   std::int64_t set_raw = 0;
   try {
     if (registers->parsed()) return cmd_registers(markdown);
+    if (identify->parsed() && g.port.empty()) {
+      throw RangeError("identify needs --port: the simulated bench speaks whatever --dialect says");
+    }
+    if (identify->parsed() && is_i2c_dev_port(g.port)) {
+      throw RangeError(fmt::format("--port {} is a Linux I2C bus (i2c-dev): no translator, no dialect to identify; "
+                                   "dofbox --port {} scan lists its modules",
+                                   g.port, g.port));
+    }
     address = parse_i2c_address(g.address, "--address");
     if (is_i2c_dev_port(g.port) && make_codec(g.dialect)->name() != "checked") {
       throw RangeError(fmt::format("--port {} is a Linux I2C bus (i2c-dev): it takes no --dialect (got {})", g.port,
@@ -473,6 +539,14 @@ int main(int argc, char** argv) {
   }
 
   install_interrupt_handlers();
+  if (identify->parsed()) {
+    try {
+      return cmd_identify(g, app.get_option("--dialect")->count() > 0);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "dofbox: error: {}\n", e.what());
+      return kExitError;
+    }
+  }
   std::optional<Session> session;
   try {
     session.emplace(g);

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   app.add_option("--robot", o.robot, "robot: a name of the shipped data or a robot file")->capture_default_str();
   app.add_option("--gait", o.gait, "gait: a name of the shipped data or a gait file")->capture_default_str();
   app.add_option("--plan", o.plan, "e.g. forward:2,stop:1,backward:2 (periods; stop in s); default: the keyboard");
-  app.add_option("--dialect", o.dialect, "translator protocol: checked or devantech")->capture_default_str();
+  app.add_option("--dialect", o.dialect, dofbox::dialect_choices_text())->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -81,7 +81,7 @@ refuse ex10_robot_speed "--distance: 0.3 is outside 0.5 .. 5 m" --distance 0.3 -
 refuse ex10_robot_speed "--repetitions: 5 is outside 10 .. 1000" --repetitions 5 --out "$out"
 refuse ex11_max_mass "--payload-friction: 0 is outside 0.05 .. 2" --payload-friction 0 --out "$out"
 refuse ex11_max_mass "--min-speed: -1 is outside 0.001 .. 0.05 m/s" --min-speed -1 --out "$out"
-refuse ex09_gait_control "--run:" --run "sideways:2" --out "$out"
+refuse ex09_gait_control "--plan:" --plan "sideways:2" --out "$out"
 
 # dofbox: CLI11's own codes (104-114) never leak; every usage error is 2, one line.
 refuse dofbox "--timeout-ms: -1 is outside 1 .. 10000 ms" --timeout-ms -1 scan

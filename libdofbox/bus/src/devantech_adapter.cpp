@@ -9,6 +9,7 @@
 
 #include "dofbox/base/errors.hpp"
 #include "dofbox/bus/bus_errors.hpp"
+#include "dofbox/bus/dialect_description.hpp"
 
 namespace dofbox {
 
@@ -81,8 +82,8 @@ AdapterInfo open_usb_iss(Transport& transport, const TranslatorCodec& codec, con
     throw TimeoutError(at(transport),
                        fmt::format("no answer to ISS_VERSION (5A 01) nor to the USB-I2C's revision command "
                                    "(5A 01 00 00) within {} ms (then: {}): is a USB-ISS plugged in on this port? "
-                                   "(the course translator speaks --dialect checked)",
-                                   o.timeout_ms, hex(r)),
+                                   "(`dofbox --port {} identify` tries every known dialect)",
+                                   o.timeout_ms, hex(r), transport.name()),
                        0, 3, o.timeout_ms);
   }
   if (v.size() != 3 || v[0] != kIssModuleId) {
@@ -139,9 +140,9 @@ AdapterInfo open_usb_i2c(Transport& transport, const TranslatorCodec& codec, con
   if (r.empty()) {
     throw TimeoutError(at(transport),
                        fmt::format("no answer to the USB-I2C's revision command (5A 01 00 00) within {} ms: is a "
-                                   "USB-I2C plugged in on this port (19200 baud 8N2)? (the course translator "
-                                   "speaks --dialect checked)",
-                                   o.timeout_ms),
+                                   "USB-I2C plugged in on this port (19200 baud 8N2)? (`dofbox --port {} "
+                                   "identify` tries every known dialect)",
+                                   o.timeout_ms, transport.name()),
                        0, 1, o.timeout_ms);
   }
   if (r.size() == 3 && r[0] == kIssModuleId) {
@@ -158,6 +159,41 @@ AdapterInfo open_usb_i2c(Transport& transport, const TranslatorCodec& codec, con
   }
   info.firmware = r[0];
   info.description = fmt::format("USB-I2C firmware revision {}, 19200 baud 8N2, 100 kHz I2C", info.firmware);
+  return info;
+}
+
+std::string pattern_text(const std::vector<std::optional<std::uint8_t>>& pattern) {
+  std::string out;
+  for (const auto& b : pattern) out += (out.empty() ? "" : " ") + (b ? fmt::format("{:02X}", *b) : std::string("??"));
+  return out;
+}
+
+// A dialect file's handshake: each step sent, its answer checked against the pattern.
+AdapterInfo open_described(Transport& transport, const DialectDescription& d, const AdapterOpenOptions& o) {
+  AdapterInfo info;
+  info.dialect = d.name;
+  std::vector<std::string> answers;
+  for (const HandshakeStep& step : d.handshake) {
+    const auto got = ask(transport, step.send, step.expect.size(), o.timeout_ms);
+    if (got.empty()) {
+      throw TimeoutError(at(transport),
+                         fmt::format("no answer to {} ({}) within {} ms: is {} ({}) on this port? (`dofbox --port {} "
+                                     "identify` tries every known dialect)",
+                                     step.name, hex(step.send), o.timeout_ms, d.name, d.file, transport.name()),
+                         0, step.expect.size(), o.timeout_ms);
+    }
+    bool matches = got.size() == step.expect.size();
+    for (std::size_t i = 0; matches && i < got.size(); ++i) matches = !step.expect[i] || *step.expect[i] == got[i];
+    if (!matches) {
+      throw AdapterError(at(transport), fmt::format("not {}: {} ({}) was answered {}; the dialect file {} expects {}",
+                                                    d.name, step.name, hex(step.send), hex(got), d.file,
+                                                    pattern_text(step.expect)));
+    }
+    answers.push_back(fmt::format("{} {}", step.name, hex(got)));
+  }
+  info.i2c_test = !d.probe_request.empty();
+  info.description = fmt::format("{} (dialect file {}){}{}", d.description, d.file, answers.empty() ? "" : ": ",
+                                 fmt::join(answers, ", "));
   return info;
 }
 
@@ -206,12 +242,13 @@ std::vector<std::uint8_t> iss_mode_command(std::uint8_t i2c_mode, std::uint8_t i
 }
 
 AdapterInfo open_adapter(Transport& transport, const TranslatorCodec& codec, const AdapterOpenOptions& options) {
+  if (const DialectDescription* d = codec.description()) return open_described(transport, *d, options);
   const std::string_view name = codec.name();
   if (name == "usb-iss") return open_usb_iss(transport, codec, options);
   if (name == "usb-i2c") return open_usb_i2c(transport, codec, options);
   AdapterInfo info;
   info.dialect = std::string(name);
-  info.description = name == "checked" ? "course translator, checked dialect (no set-up command)"
+  info.description = name == "checked" ? "checked dialect, the toolkit's own (no set-up command)"
                                        : fmt::format("{} dialect (no set-up command)", name);
   return info;
 }

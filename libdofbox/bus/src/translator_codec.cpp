@@ -1,13 +1,16 @@
 #include "dofbox/bus/translator_codec.hpp"
 
 #include <array>
+#include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "dofbox/bus/bus_errors.hpp"
 #include "dofbox/base/errors.hpp"
+#include "dofbox/base/install_paths.hpp"
+#include "dofbox/bus/bus_errors.hpp"
+#include "dofbox/bus/dialect_description.hpp"
 
 namespace dofbox {
 
@@ -390,13 +393,29 @@ const std::vector<std::string>& known_dialects() {
 
 std::unique_ptr<TranslatorCodec> make_codec(std::string_view dialect) {
   if (dialect == "checked") return std::make_unique<CheckedCodec>();
-  // "devantech" (the plain I2C_AD1 dialect before issue 16) is the USB-ISS: its frames
-  // are unchanged, and the adapter is now also identified and set up at open.
+  // "devantech" (the plain I2C_AD1 dialect of the first version) is the USB-ISS: its
+  // frames are unchanged, and the adapter is now also identified and set up at open.
   if (dialect == "usb-iss" || dialect == "devantech") return std::make_unique<UsbIssCodec>();
   if (dialect == "usb-i2c") return std::make_unique<UsbI2cCodec>();
-  throw RangeError(fmt::format("unknown translator dialect '{}' (known: checked, usb-iss, usb-i2c; "
-                               "devantech = usb-iss)",
-                               dialect));
+  const bool is_path = dialect.find('/') != std::string_view::npos || dialect.ends_with(".toml");
+  const std::filesystem::path file =
+      is_path ? std::filesystem::path(dialect) : data_directory() / "dialects" / (std::string(dialect) + ".toml");
+  std::error_code ec;
+  if (!dialect.empty() && std::filesystem::is_regular_file(file, ec)) {
+    return std::make_unique<DescribedCodec>(load_dialect_description(file));
+  }
+  std::vector<std::string> shipped;
+  for (const auto& f : shipped_dialect_files()) shipped.push_back(f.stem().string());
+  throw RangeError(fmt::format("unknown translator dialect '{}'{}: known: checked, usb-iss, usb-i2c "
+                               "(devantech = usb-iss); a dialect file, by path or by the name of one in {} ({})",
+                               dialect, is_path ? " (no such file)" : "", (data_directory() / "dialects").string(),
+                               shipped.empty() ? std::string("none there") : fmt::format("{}", fmt::join(shipped, ", "))));
+}
+
+std::string dialect_choices_text() {
+  return fmt::format("translator dialect: checked (default, the toolkit's own), usb-iss (= devantech), usb-i2c, or a "
+                     "dialect file: a PATH, or a NAME in {}/NAME.toml",
+                     (data_directory() / "dialects").string());
 }
 
 }  // namespace dofbox

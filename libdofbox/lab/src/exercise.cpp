@@ -13,6 +13,7 @@
 #include "dofbox/base/install_paths.hpp"
 #include "dofbox/base/interrupt.hpp"
 #include "dofbox/base/version.hpp"
+#include "dofbox/bus/bus_errors.hpp"
 #include "dofbox/bus/i2c_address.hpp"
 #include "dofbox/lab/cli_checks.hpp"
 #include "dofbox/lab/simulated_operator.hpp"
@@ -33,8 +34,7 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
     app_.add_option("--port", options_.port,
                     "serial port of the I2C-RS232 translator (/dev/ttyUSB0, COM3) or a Linux I2C bus (/dev/i2c-1); none = the simulated bench")
         ->check(non_empty("a serial port"));
-    app_.add_option("--dialect", options_.dialect, "translator dialect: checked (default), usb-iss (= devantech), usb-i2c")
-        ->check(CLI::IsMember(known_dialects()));
+    app_.add_option("--dialect", options_.dialect, dialect_choices_text())->check(dialect_check());
     app_.add_flag("--force", options_.force_port,
                   "use the port even when another program holds it open (prints a warning)");
     // A slow USB adapter (latency timer 16 ms) or a simulated robot computing its physics
@@ -51,8 +51,9 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
   if (with_robot) {
     options_.robot = robot_file("inchworm");
     options_.gait = gait_file("inchworm_wave");
-    app_.add_option("--robot", options_.robot, "robot design file (data/robots/*.toml)");
-    app_.add_option("--gait", options_.gait, "gait file (data/gaits/*.toml)");
+    app_.add_option("--robot", options_.robot, shipped_or_file_help("robot design", "robots"))
+        ->transform(shipped_or_file("robots"));
+    app_.add_option("--gait", options_.gait, shipped_or_file_help("gait", "gaits"))->transform(shipped_or_file("gaits"));
     app_.add_flag("--no-video", options_.no_video, "no video.mp4 / figures/frames.png of the run");
     app_.add_flag("--view", options_.view,
                   "live 3D view of the robot in a window (simulated, or at a bench posed from the encoders)");
@@ -79,10 +80,24 @@ ExerciseCli::ExerciseCli(std::string name, std::string title, ExerciseBench benc
   app_.add_option("--out", options_.out, "results folder (default: results/)")->check(non_empty("a folder"));
   app_.add_option("--seed", options_.seed, "seed of the simulated bench (one per kit; module i drawn with seed + i)")
       ->check(seed_range());
-  app_.add_flag("--yes,-y", options_.yes, "do not wait for Enter after each instruction");
+  // --yes and --quick are accepted by every program, so that a script can pass them to
+  // all; --help lists them only where they change something.
+  app_.add_flag("--yes,-y", options_.yes,
+                bench_ == ExerciseBench::robot_model ? "with --view: end without waiting for the window to be closed"
+                                                     : "do not wait for Enter after each instruction");
   app_.add_flag("--quick", options_.quick, "fewer measurement points, shorter runs (CI)");
+  if (bench_ == ExerciseBench::desk) {
+    unlist("--yes");
+    unlist("--quick");
+  }
   app_.set_version_flag("--version", std::string(name_) + " (dofbox " + kVersion + ")");
   one_line_usage_errors(app_, name_);
+}
+
+void ExerciseCli::unlist(const std::string& option) {
+  CLI::Option* o = app_.get_option_no_throw(option);
+  if (o == nullptr) throw Error(fmt::format("{}: no option {} to unlist", name_, option));
+  o->group("");  // CLI11: an option in the empty group is accepted and not listed
 }
 
 std::optional<int> ExerciseCli::parse(int argc, char** argv) {
@@ -115,10 +130,21 @@ Exercise::Exercise(const ExerciseCli& cli, std::ostream& out, std::istream& in)
     operator_ = std::make_unique<PersonOperator>(in, out_, options_.yes);
   }
   fmt::print(out_, "bench: {} (port {})\n", bench_->bench_name(), bench_->port());
-  const std::vector<std::uint8_t> found = bus().scan();
+  // At a bench, silence usually means the box speaks another dialect: say what finds out.
+  const std::string identify_hint =
+      simulated() ? std::string()
+                  : fmt::format("; `dofbox --port {} identify` tries every known dialect and shows what the box sent",
+                                options_.port);
+  std::vector<std::uint8_t> found;
+  try {
+    found = bus().scan();
+  } catch (const TimeoutError& e) {
+    if (simulated()) throw;
+    throw Error(fmt::format("{} (--dialect {}){}", e.what(), options_.dialect, identify_hint));
+  }
   if (found.empty()) {
-    throw Error(fmt::format("{}: no DOF BOX module answered; check power, the I2C cable and the translator",
-                            bench_->port()));
+    throw Error(fmt::format("{}: no DOF BOX module answered; check power, the I2C cable and the translator{}",
+                            bench_->port(), identify_hint));
   }
   if (kind_ == ExerciseBench::robot) {
     for (const RobotModule& m : robot().modules) modules_.push_back(static_cast<std::uint8_t>(m.i2c_address));
@@ -399,7 +425,8 @@ int run_exercise(ExerciseCli& cli, int argc, char** argv, const std::function<vo
   } catch (const std::exception& e) {
     if (exercise) exercise->stop_motors();
     if (exercise) exercise->finish_video();
-    std::cerr << "\n" << cli.name() << ": error: " << e.what() << "\n";
+    std::cout.flush();  // what was printed before comes first; the error is one line of its own
+    std::cerr << cli.name() << ": error: " << e.what() << "\n";
     return 1;
   }
 }

@@ -185,8 +185,23 @@ EfficiencyExerciseResult run_efficiency_exercise(const ProtocolContext& context,
   std::vector<double> per_load, lift, lift_sd, lower, lower_sd, model;
   for (const LoadEfficiency& e : a.per_load) {
     const double modelled = dry_friction_efficiency(e.load_amplitude_Nm, a.mesh_efficiency_lifting, a.dynamic_friction_Nm, r);
-    o << fmt::format("    {:.1f} N m: {:.3f} +/- {:.3f} | {:.3f} +/- {:.3f}   model {:.3f}\n", e.load_amplitude_Nm,
-                     e.lifting_mean, e.lifting_sd, e.lowering_mean, e.lowering_sd, modelled);
+    // A row is printed only where it has a value: with no load (or too few samples in a
+    // direction) the efficiency is a ratio without a defined value, and says so.
+    const auto cell = [](double mean, double sd, std::size_t n) {
+      if (n == 0 || !std::isfinite(mean)) return std::string("  -  ");
+      return std::isfinite(sd) ? fmt::format("{:.3f} +/- {:.3f}", mean, sd) : fmt::format("{:.3f} (one sample)", mean);
+    };
+    const bool lifting_ok = e.lifting_n > 0 && std::isfinite(e.lifting_mean);
+    const bool lowering_ok = e.lowering_n > 0 && std::isfinite(e.lowering_mean);
+    if (!lifting_ok && !lowering_ok) {
+      o << fmt::format("    {:.1f} N m: no value: {}\n", e.load_amplitude_Nm,
+                       e.load_amplitude_Nm < 0.05 ? "no load, so no output torque M_out: M_out/(r M_in) is undefined"
+                                                  : "no sample with an output torque above 0.05 N m");
+    } else {
+      o << fmt::format("    {:.1f} N m: {} | {}   model {}\n", e.load_amplitude_Nm, cell(e.lifting_mean, e.lifting_sd, e.lifting_n),
+                       cell(e.lowering_mean, e.lowering_sd, e.lowering_n),
+                       std::isfinite(modelled) ? fmt::format("{:.3f}", modelled) : std::string("-"));
+    }
     per_load.push_back(e.load_amplitude_Nm);
     lift.push_back(e.lifting_mean);
     lift_sd.push_back(e.lifting_sd);

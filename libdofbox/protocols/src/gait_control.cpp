@@ -23,7 +23,7 @@ GaitControlRun run_gait_control(Exercise& ex, std::string plan_text, std::istrea
   const Gait& gait = ex.gait();
   if (plan_text.empty() && ex.options().yes) {
     plan_text = kDefaultGaitDemonstration;
-    fmt::print(out, "no --run plan with --yes: running {}\n", plan_text);
+    fmt::print(out, "no --plan with --yes: running {}\n", plan_text);
   }
   const std::vector<GaitSegment> plan = parse_gait_plan(plan_text, gait.period_s);
   GaitStreamer streamer(ex.bus(), ex.clock(), ex.modules(), gait);

@@ -73,10 +73,14 @@ PdDesignRun run_pd_design(std::ostream& out, const std::function<void(const std:
   step("predicted closed loop of the quantised gains (linear, unit step)");
   const PdPrediction& prediction = d.prediction;
   print_metrics(out, "quantised gains:", prediction.step, prediction.bandwidth_Hz);
+  fmt::print(out, "  the spec's bandwidth (-3 dB of the closed loop): {:.2f} Hz predicted, spec >= {:g} Hz: {}\n",
+             prediction.bandwidth_Hz, spec.bandwidth_Hz, prediction.bandwidth_Hz >= spec.bandwidth_Hz ? "met" : "NOT met");
   fmt::print(out,
-             "  first-order estimate from the step (63 % time): {:.2f} Hz; loop crossover {:.2f} Hz, phase margin "
-             "{:.1f} deg\n",
-             prediction.step.bandwidth_Hz, prediction.crossover_Hz, prediction.phase_margin_deg);
+             "  first-order estimate from the step, 1/(2 pi t63): {:.2f} Hz (exercise 6's reading of a step; not the "
+             "spec's -3 dB, and lower for a loop whose step is not first order)\n",
+             prediction.step.bandwidth_Hz);
+  fmt::print(out, "  loop crossover {:.2f} Hz, phase margin {:.1f} deg\n", prediction.crossover_Hz,
+             prediction.phase_margin_deg);
   std::string poles;
   for (const auto& p : prediction.closed_loop_poles_z) poles += fmt::format(" {:.4f}{:+.4f}j", p.real(), p.imag());
   fmt::print(out, "  closed-loop poles (z):{}\n", poles);
@@ -100,7 +104,20 @@ PdDesignRun run_pd_design(std::ostream& out, const std::function<void(const std:
                 fmt::format("step {} counts ({:.0f} % saturated):", protocol.large_step_counts,
                             run.large.saturated_fraction * 100.0),
                 run.large_metrics, run.large_metrics.bandwidth_Hz);
-  fmt::print(out, "  (bandwidth here: the first-order estimate 1/(2 pi t63) of exercise 6)\n");
+  fmt::print(out,
+             "  (bandwidth of a step: the first-order estimate 1/(2 pi t63) of exercise 6. The {}-count step is read "
+             "by a 1-count encoder and ends in the friction dead band: quantisation makes it slower, and its "
+             "settling band (+/-1 count) can be entered before the 90 % of its rise)\n",
+             protocol.small_step_counts);
+  run.sweep = sweep_firmware_bandwidth(nominal, J_load, d.gains, protocol.sweep_amplitude_counts);
+  const FirmwareSweep& sw = run.sweep;
+  fmt::print(out,
+             "  sine sweep of +/-{} counts on the firmware ({} frequencies, peak gain {:.2f}, PWM saturated at most "
+             "{:.0f} % of ticks): -3 dB at {}\n",
+             sw.amplitude_counts, sw.points.size(), sw.peak_gain, sw.max_saturated_fraction * 100.0,
+             sw.bandwidth_Hz > 0.0 ? fmt::format("{:.2f} Hz", sw.bandwidth_Hz) : std::string("not reached"));
+  fmt::print(out, "  the spec's bandwidth on the firmware: {:.2f} Hz, spec >= {:g} Hz: {}\n", sw.bandwidth_Hz,
+             spec.bandwidth_Hz, sw.bandwidth_Hz >= spec.bandwidth_Hz ? "met" : "NOT met");
 
   PdSimulationOptions tick_sim;
   tick_sim.duration_s = protocol.verify_s;
@@ -149,6 +166,12 @@ void check_pd_design(Plausibility& p, const PdDesignRun& run) {
           fmt::format("largest closed-loop pole |z| = {:.4f} (inside the unit circle: stable)", largest_pole));
   p.within("predicted_friction_deadband_counts", d.friction_deadband_counts, 0.0, 1400.0, "counts",
            "steady-state dead band from dry friction (not negative, within the range)");
+  p.within("verify_sweep_bandwidth_hz", run.sweep.bandwidth_Hz, run.spec.bandwidth_Hz, 0.5 / d.tick_period_s, "Hz",
+           fmt::format("-3 dB bandwidth of a +/-{}-count sine sweep on the bit-exact firmware + simulated nominal "
+                       "module: at least the spec {:g} Hz (the spec's definition, measured)",
+                       run.sweep.amplitude_counts, run.spec.bandwidth_Hz));
+  p.within("verify_sweep_saturated_fraction", run.sweep.max_saturated_fraction, 0.0, 0.0, "",
+           "the sweep stays linear: no tick with the PWM clamped");
   const double predicted = prediction.step.bandwidth_Hz;
   const double verified = run.small_metrics.bandwidth_Hz;
   p.within("verify_small_bandwidth_hz", verified, predicted / kVerifyBandwidthFactor, predicted * kVerifyBandwidthFactor,
@@ -205,6 +228,16 @@ void write_pd_design_results(ResultWriter& out, const PdDesignRun& run) {
   out.set_result("verify_large_overshoot_pct", run.large_metrics.overshoot_pct, "%");
   out.set_result("verify_large_bandwidth_hz", run.large_metrics.bandwidth_Hz, "Hz");
   out.set_result("verify_large_saturated_fraction", run.large.saturated_fraction, "");
+  out.set_result("verify_sweep_bandwidth_hz", run.sweep.bandwidth_Hz, "Hz");
+  out.set_result("verify_sweep_amplitude_counts", run.sweep.amplitude_counts, "counts");
+  out.set_result("verify_sweep_peak_gain", run.sweep.peak_gain, "");
+  std::vector<double> sweep_f, sweep_gain;
+  for (const FirmwareSinePoint& point : run.sweep.points) {
+    sweep_f.push_back(point.frequency_Hz);
+    sweep_gain.push_back(point.gain);
+  }
+  out.mat().add_column("sweep_frequency_Hz", sweep_f);
+  out.mat().add_column("sweep_gain", sweep_gain);
   check_pd_design(out.plausibility(), run);
   out.finish(RunStatus::complete);
 }

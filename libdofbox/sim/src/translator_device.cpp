@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "dofbox/bus/dialect_description.hpp"
 #include "dofbox/bus/wire_time.hpp"
 
 namespace dofbox {
@@ -22,6 +23,11 @@ DeviceTransaction TranslatorDevice::run_adapter_command(std::vector<std::uint8_t
     DevantechEmulation::Result r = adapter_->execute(command);
     t.i2c_bits = r.i2c_bits;
     t.reply_bytes = std::move(r.reply);
+  } else if (const DialectDescription* d = codec_.description()) {
+    // A dialect file's own adapter: its handshake steps answered as the file says.
+    for (const HandshakeStep& s : d->handshake) {
+      if (s.send == command) t.reply_bytes = s.answer;
+    }
   }
   t.adapter_command = std::move(command);
   return t;

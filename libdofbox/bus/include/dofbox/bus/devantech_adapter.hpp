@@ -12,7 +12,9 @@
 //          ISS_MODE 5A 02 <I2C mode of the bus clock> <IO_TYPE> -> FF 00 (ACK) or
 //          00 <reason> (NACK: 05 unknown command, 06 / 07 internal errors).
 // usb-i2c: its revision command 5A 01 00 00 -> 1 byte, the firmware revision.
-// checked: nothing (the course translator has no set-up command).
+// checked: nothing (the toolkit's own dialect has no set-up command).
+// a dialect file (dialect_description.hpp): its [[open]] steps, each answer checked
+//          against its expect pattern.
 // A wrong answer throws AdapterError naming what answered, with the bytes received:
 // a USB-ISS answers the USB-I2C's revision command with its 3-byte ISS_VERSION reply,
 // a USB-I2C waits for the 4 bytes of its own command and answers ISS_VERSION not at all

@@ -15,7 +15,9 @@
 //   CheckedCodec   - default: the same framing plus a status byte in read replies and a
 //                    CRC-8/SMBUS over every request and every reply, the reply's CRC
 //                    chained to its request's, so NACK, absent module, corruption and
-//                    stale replies are all told apart.
+//                    stale replies are all told apart. The toolkit's own dialect.
+//   DescribedCodec - a dialect described in a TOML file (dialect_description.hpp;
+//                    data/dialects/ holds the three above as files, byte for byte).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -88,10 +90,16 @@ struct SerialFormat {
   bool operator==(const SerialFormat&) const = default;
 };
 
+struct DialectDescription;
+
 /// A translator dialect. Stateless; one object may serve many ports and threads.
 class TranslatorCodec {
  public:
   virtual ~TranslatorCodec() = default;
+
+  /// The file a described dialect was read from (its open-time handshake, its
+  /// simulated answers); nullptr for the dialects built in code.
+  virtual const DialectDescription* description() const { return nullptr; }
 
   virtual std::string_view name() const = 0;
   /// Whether a corrupted byte in a reply is always reported as a ProtocolError.
@@ -214,12 +222,17 @@ class CheckedCodec final : public TranslatorCodec {
 /// xor, check value crc8("123456789") = 0xf4. `init` continues an earlier CRC.
 std::uint8_t crc8(std::span<const std::uint8_t> bytes, std::uint8_t init = 0x00);
 
-/// The dialects make_codec knows, for command-line checks: checked, usb-iss, usb-i2c,
-/// devantech (an alias of usb-iss).
+/// The dialects built in code: checked, usb-iss, usb-i2c, devantech (an alias of usb-iss).
 const std::vector<std::string>& known_dialects();
 
-/// "checked", "usb-iss" (alias "devantech") or "usb-i2c"; throws RangeError naming the
-/// known dialects otherwise.
+/// The built-in "checked", "usb-iss" (alias "devantech") or "usb-i2c"; else a dialect
+/// file: a path (with a '/' or ending in .toml), or the name of a shipped file
+/// (data/dialects/NAME.toml). Throws RangeError naming the known dialects and the
+/// shipped files for anything else, DataError for a file that does not read.
 std::unique_ptr<TranslatorCodec> make_codec(std::string_view dialect);
+
+/// One line for --help: "checked (default), usb-iss (= devantech), usb-i2c, or a
+/// dialect file (data/dialects/*.toml: NAME or PATH)".
+std::string dialect_choices_text();
 
 }  // namespace dofbox

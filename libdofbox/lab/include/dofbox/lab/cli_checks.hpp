@@ -7,17 +7,21 @@
 //
 // Exit codes: 0 done (also after --help / --version), 1 runtime failure, 2 bad command
 // line (CLI11's own codes 104-114 never leak), 130 Ctrl-C.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "dofbox/base/install_paths.hpp"
 #include "dofbox/bus/i2c_address.hpp"
+#include "dofbox/bus/translator_codec.hpp"
 
 namespace dofbox {
 
@@ -131,10 +135,126 @@ inline CLI::Validator existing_file() {
       "FILE");
 }
 
-/// One line for a command-line error: "<program>: error: <option>: <what> (--help lists the options)".
+/// A translator dialect: a built-in name, a dialect file's path, or a shipped file's
+/// name (make_codec's rules); a file is read and checked here, so a bad one is a usage
+/// error naming file:line.
+inline CLI::Validator dialect_check() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          (void)make_codec(text);
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      "DIALECT");
+}
+
+/// A data file given by path or by the name of a shipped one: with folder "robots",
+/// "dog" becomes <data>/robots/dog.toml (use with ->transform). A text with a '/' or
+/// ending in .toml is a path and must exist.
+inline CLI::Validator shipped_or_file(const std::string& folder) {
+  return CLI::Validator(
+      [folder](std::string& text) {
+        std::error_code ec;
+        if (text.empty()) return std::string("empty; give a name or a file");
+        const bool is_path = text.find('/') != std::string::npos || text.ends_with(".toml");
+        if (is_path) {
+          if (!std::filesystem::is_regular_file(text, ec)) return fmt::format("{}: no such file", text);
+          return std::string();
+        }
+        const std::filesystem::path shipped = data_directory() / folder / (text + ".toml");
+        if (std::filesystem::is_regular_file(shipped, ec)) {
+          text = shipped.string();
+          return std::string();
+        }
+        if (std::filesystem::is_regular_file(text, ec)) return std::string();
+        std::vector<std::string> names;
+        for (const auto& entry : std::filesystem::directory_iterator(data_directory() / folder, ec)) {
+          if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+        }
+        std::sort(names.begin(), names.end());
+        std::string list;
+        for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+        return fmt::format("'{}' is neither a file nor a name in {} ({})", text, (data_directory() / folder).string(),
+                           list);
+      },
+      "NAME|FILE");
+}
+
+/// The help text of such an option: "<what>: a NAME in <data>/robots/ (dog, inchworm) or a FILE".
+inline std::string shipped_or_file_help(const std::string& what, const std::string& folder) {
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(data_directory() / folder, ec)) {
+    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return fmt::format("{}: a NAME in {}/ ({}) or a FILE", what, (data_directory() / folder).string(), list);
+}
+
+namespace cli_detail {
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean --out?)" for the closest option or subcommand name of `app` to the
+/// unexpected `word` (a prefix, or at most a third of its letters wrong); "" if none.
+inline std::string suggestion(const CLI::App& app, const std::string& word) {
+  std::vector<std::string> names;
+  for (const CLI::Option* o : app.get_options()) {
+    for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+    for (const std::string& n : o->get_snames()) names.push_back("-" + n);
+  }
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  const std::string typed = word.substr(0, word.find('='));
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, typed.size() / 3) + 1;
+  for (const std::string& n : names) {
+    if (n.size() < 2 || n == "--help" || n == "-h") continue;
+    const std::size_t d = n.starts_with(typed) && typed.size() >= 3 ? 0 : edit_distance(typed, n);
+    if (d < best_distance) {
+      best_distance = d;
+      best = n;
+    }
+  }
+  return best.empty() ? std::string() : fmt::format(" (did you mean {}?)", best);
+}
+}  // namespace cli_detail
+
+/// One line for a command-line error: "<program>: error: <option>: <what> (--help lists the options)";
+/// an unexpected argument gets the nearest option's name: "did you mean --out?".
 inline void one_line_usage_errors(CLI::App& app, std::string program) {
-  app.failure_message([program = std::move(program)](const CLI::App*, const CLI::Error& e) {
-    return fmt::format("{}: error: {} (--help lists the options)\n", program, e.what());
+  app.failure_message([program = std::move(program)](const CLI::App* failed, const CLI::Error& e) {
+    std::string what = e.what();
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr && failed != nullptr) {
+      const std::vector<std::string> extras = failed->remaining();
+      if (!extras.empty()) {
+        const std::string hint = cli_detail::suggestion(*failed, extras.front());
+        if (!hint.empty()) {
+          return fmt::format("{}: error: unknown option {}{} (--help lists the options)\n", program, extras.front(),
+                             hint);
+        }
+      }
+    }
+    for (char& c : what) {
+      if (c == '\n') c = ' ';
+    }
+    return fmt::format("{}: error: {} (--help lists the options)\n", program, what);
   });
 }
 

@@ -6,10 +6,12 @@
 // is kept (status "interrupted").
 //
 // Options, wherever they mean something:
-//   every program      --out --seed --yes --quick --version --help
+//   every program      --out --seed --yes --quick --version --help (--yes and --quick
+//                      accepted everywhere, listed where they change something: unlist())
 //   at a bench         --port --dialect --force  (module and robot exercises)
 //   one module         --address                 (module exercises)
-//   a robot            --robot --gait --no-video --view [--view-screenshot --view-speed]
+//   a robot            --robot --gait (a shipped NAME or a FILE) --no-video --view
+//                      [--view-screenshot --view-speed]
 //                                                (robot exercises, bench or not)
 // Exit codes: 0 done, 1 runtime failure (message on stderr), 2 bad command line,
 // 130 Ctrl-C.
@@ -77,6 +79,10 @@ class ExerciseCli {
   ExerciseBench bench() const { return bench_; }
   const std::string& name() const { return name_; }
   const std::string& title() const { return title_; }
+  /// Keeps `option` ("--no-video") accepted but leaves it out of --help: for a common
+  /// option this program has nothing to change with (scripts pass --yes, --quick,
+  /// --no-video to every program; ex05 asks nothing, ex07 makes no video).
+  void unlist(const std::string& option);
   std::vector<std::string> command_line;  // filled by parse()
 
   /// Parses argv; returns an exit code to return now (0 after --help/--version, 2 with

@@ -26,6 +26,9 @@ struct PdDesignProtocol {
   int small_step_counts{2};    ///< verification: a step that stays linear
   int large_step_counts{300};  ///< verification: a step that saturates the PWM
   double verify_s{0.4};        ///< recording of each verification step
+  /// verification: the sine sweep that measures the spec's -3 dB bandwidth on the
+  /// firmware (large against the 1-count encoder, small enough not to saturate)
+  int sweep_amplitude_counts{20};
 };
 
 struct PdDesignRun {
@@ -35,6 +38,7 @@ struct PdDesignRun {
   FirmwareStepRun small, large;       ///< firmware + simulated nominal module
   StepMetrics small_metrics, large_metrics;
   SimulatedStep linear_unit_step;     ///< quantised gains, linear plant, one sample per tick
+  FirmwareSweep sweep;                ///< the spec's -3 dB, measured on the firmware
 };
 
 /// Designs (printing the handout's steps, numbered by `step`, on `out`) and verifies.
@@ -56,7 +60,9 @@ inline constexpr double kVerifyBandwidthFactor = 3.0;
 /// plant's K and tau positive; the predicted -3 dB bandwidth positive and at least the
 /// spec, the predicted overshoot within [0, spec], a positive phase margin, every
 /// closed-loop pole inside the unit circle; the dead band not negative; the small
-/// verification step's bandwidth within kVerifyBandwidthFactor of the prediction.
+/// verification step's bandwidth within kVerifyBandwidthFactor of the prediction; the
+/// sine sweep's -3 dB bandwidth on the firmware at least the spec (the spec's own
+/// definition, measured rather than predicted), with the PWM not saturated.
 void check_pd_design(Plausibility& plausibility, const PdDesignRun& run);
 
 /// Writes the step traces, the closed-loop Bode data and the results, checks them

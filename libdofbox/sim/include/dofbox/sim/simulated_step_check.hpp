@@ -23,4 +23,37 @@ struct FirmwareStepRun {
 FirmwareStepRun run_firmware_step(const ModuleParameters& nominal, double load_inertia_kg_m2,
                                   const PidGains& gains, int amplitude_counts, double duration_s);
 
+/// The closed loop's response to one sine setpoint (firmware + nominal module).
+struct FirmwareSinePoint {
+  double frequency_Hz{};
+  double gain{};                  ///< |position| / |setpoint| of the fundamental
+  double phase_deg{};             ///< of the position against the setpoint (lag negative)
+  double saturated_fraction{};    ///< share of measured ticks with the PWM clamped
+};
+
+/// A small-amplitude sine sweep: the -3 dB bandwidth as the spec defines it (the
+/// frequency where the closed loop's gain first falls below 1/sqrt(2)), measured on
+/// the bit-exact firmware instead of read off a step.
+struct FirmwareSweep {
+  int amplitude_counts{};
+  std::vector<FirmwareSinePoint> points;  ///< rising frequency
+  double bandwidth_Hz{};          ///< interpolated (log frequency) at gain 1/sqrt(2); 0: not reached
+  double peak_gain{};             ///< the largest gain of the sweep (resonance)
+  double max_saturated_fraction{};
+};
+
+/// Position mode with `gains`, a setpoint round(amplitude sin(2 pi f t)) written every
+/// tick; after `settle_cycles`, the fundamental of encoder_position over
+/// `measure_cycles` whole periods. Throws RangeError for an amplitude outside 1..768
+/// counts or a frequency outside (0, Nyquist).
+FirmwareSinePoint run_firmware_sine(const ModuleParameters& nominal, double load_inertia_kg_m2, const PidGains& gains,
+                                    int amplitude_counts, double frequency_Hz, int settle_cycles = 3,
+                                    int measure_cycles = 4);
+
+/// Sweeps from `from_Hz` by factors of `step_factor` until the gain has fallen below
+/// 1/sqrt(2) (or `to_Hz`).
+FirmwareSweep sweep_firmware_bandwidth(const ModuleParameters& nominal, double load_inertia_kg_m2,
+                                       const PidGains& gains, int amplitude_counts, double from_Hz = 2.0,
+                                       double to_Hz = 100.0, double step_factor = 1.06);
+
 }  // namespace dofbox
