@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--small-step-counts", protocol.small_step_counts, "verification: a step that stays linear [counts]")
       ->check(integer_in_range(1, 1400, "counts"))
       ->capture_default_str();
+  app.add_option("--sweep-amplitude-counts", protocol.sweep_amplitude_counts,
+                 "verification: amplitude of the sine sweep that measures the -3 dB bandwidth [counts]")
+      ->check(integer_in_range(1, 768, "counts"))
+      ->capture_default_str();
   app.add_option("--large-step-counts", protocol.large_step_counts, "verification: a step that saturates the PWM [counts]")
       ->check(integer_in_range(1, 1400, "counts"))
       ->capture_default_str();

@@ -482,8 +482,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("dofbox-sim ") + kVersion);
   one_line_usage_errors(app, "dofbox-sim");
   SimOptions o;
-  app.add_option("--robot", o.robot, "serve the simulated robot of this file (data/robots/*.toml) instead of single modules")
-      ->check(existing_file());
+  app.add_option("--robot", o.robot,
+                 shipped_or_file_help("serve this simulated robot instead of single modules", "robots"))
+      ->transform(shipped_or_file("robots"));
   app.add_option("--modules", o.modules, "number of modules, at I2C 0x10 upwards (1..16)")
       ->check(integer_in_range(1, 16))
       ->capture_default_str();

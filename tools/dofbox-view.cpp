@@ -149,13 +149,15 @@ void show_bench(RobotViewWindow& window, const RobotDescription& robot, const Vi
 int main(int argc, char** argv) {
   ViewToolOptions o;
   CLI::App app("dofbox-view: a live 3D view of the simulated robot or, with --port, of a real one", kProgram);
-  app.add_option("--robot", o.robot, "robot design file (data/robots/*.toml)")->required()->check(existing_file());
-  app.add_option("--gait", o.gait, "simulated robot: walk this gait (data/gaits/*.toml); default: stand still")
-      ->check(existing_file());
+  app.add_option("--robot", o.robot, shipped_or_file_help("robot design", "robots"))
+      ->required()
+      ->transform(shipped_or_file("robots"));
+  app.add_option("--gait", o.gait, shipped_or_file_help("simulated robot: walk this gait", "gaits") + "; default: stand still")
+      ->transform(shipped_or_file("gaits"));
   auto* port = app.add_option("--port", o.port, "serial port of the translator (or a dofbox-sim link): a real robot")
                    ->check(non_empty("a serial port"));
-  app.add_option("--dialect", o.dialect, "translator dialect: checked (default), usb-iss (= devantech), usb-i2c")
-      ->check(CLI::IsMember(known_dialects()))
+  app.add_option("--dialect", o.dialect, dialect_choices_text())
+      ->check(dialect_check())
       ->needs(port);
   app.add_flag("--force", o.force_port, "use the port even when another program holds it open")->needs(port);
   auto* shot = app.add_option("--screenshot", o.screenshot, "write the window's picture to this PNG and exit")

@@ -10,7 +10,8 @@ example="$SRC/docs/example-dialect.toml"
 
 for d in checked usb-iss usb-i2c "$example"; do
   start_sim --dialect "$d" --no-pace
-  rc=0; out=$(dofbox identify 2>&1) || rc=$?
+  given=(); [ "$d" = "$example" ] && given=(--dialect "$d")  # a file not in data/dialects/: named
+  rc=0; out=$(dofbox "${given[@]}" identify 2>&1) || rc=$?
   [ "$rc" -eq 0 ] || fail "identify against dofbox-sim --dialect $d exited $rc: $out"
   expect_contains "$out" "$d: answered:" "identify names $d"
   expect_contains "$out" "6 DOF BOX modules found" "identify scans in $d"
@@ -32,12 +33,17 @@ master, slave = pty.openpty()
 tty.setraw(slave)
 if os.path.lexists(link): os.remove(link)
 os.symlink(os.ttyname(slave), link)
+os.close(slave)  # the port is the client's alone (it opens it exclusively)
 end = time.time() + 60
 while time.time() < end:
     r, _, _ = select.select([master], [], [], 0.1)
-    if r:
+    if not r: continue
+    try:
         os.read(master, 256)
-        if mode == "garbage": os.write(master, b"??\xa5ERR\r\n")
+    except OSError:  # no client has the port open
+        time.sleep(0.02)
+        continue
+    if mode == "garbage": os.write(master, b"??\xa5ERR\r\n")
 PY
   peer_pid=$!
   for _ in $(seq 100); do [ -L "$2" ] && return 0; sleep 0.05; done

@@ -241,13 +241,17 @@ inline std::string suggestion(const CLI::App& app, const std::string& word) {
 inline void one_line_usage_errors(CLI::App& app, std::string program) {
   app.failure_message([program = std::move(program)](const CLI::App* failed, const CLI::Error& e) {
     std::string what = e.what();
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr && failed != nullptr) {
+    // An unexpected word (an option typed wrong, or a subcommand: "scna" then leaves
+    // the required subcommand missing) gets the nearest name.
+    const bool unexpected = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr ||
+                            dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    if (unexpected && failed != nullptr) {
       const std::vector<std::string> extras = failed->remaining();
       if (!extras.empty()) {
         const std::string hint = cli_detail::suggestion(*failed, extras.front());
         if (!hint.empty()) {
-          return fmt::format("{}: error: unknown option {}{} (--help lists the options)\n", program, extras.front(),
-                             hint);
+          return fmt::format("{}: error: unknown {} {}{} (--help lists the options)\n", program,
+                             extras.front().starts_with("-") ? "option" : "argument", extras.front(), hint);
         }
       }
     }
