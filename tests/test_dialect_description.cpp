@@ -71,7 +71,7 @@ TEST_P(ShippedDialect, ReproducesTheBuiltInCodecByteForByte) {
   EXPECT_EQ(file.detects_corruption(), built_in->detects_corruption());
   EXPECT_EQ(file.has_probe(), built_in->has_probe());
   if (built_in->has_probe()) {
-    for (std::uint8_t a : {0x00, 0x10, 0x7f}) {
+    for (const std::uint8_t a : {std::uint8_t{0x00}, std::uint8_t{0x10}, std::uint8_t{0x7f}}) {
       EXPECT_EQ(file.encode_probe(a), built_in->encode_probe(a));
       EXPECT_EQ(file.decode_probe(a, Bytes{0x00}), built_in->decode_probe(a, Bytes{0x00}));
       EXPECT_EQ(file.decode_probe(a, Bytes{0x01}), built_in->decode_probe(a, Bytes{0x01}));
@@ -112,7 +112,8 @@ TEST_P(ShippedDialect, OpensTheEmulatedAdapterWithTheBuiltInHandshake) {
   AdapterOpenOptions quick;
   quick.timeout_ms = 100.0;
   std::vector<std::vector<Bytes>> sent;
-  for (const TranslatorCodec* codec : {built_in.get(), static_cast<const TranslatorCodec*>(&file)}) {
+  const std::vector<const TranslatorCodec*> codecs{built_in.get(), &file};
+  for (const TranslatorCodec* codec : codecs) {
     SimulatedClock clock;
     SimulatedBench bench(nominal_module_parameters(), clock);
     InProcessTranslator translator("inproc:" + GetParam(), *codec, bench, FaultPlan{}, TranslatorDeviceOptions{});
