@@ -289,7 +289,7 @@ TEST(DevantechOpen, AUsbIssOpenedAsUsbI2cIsRefusedAndNamed) {
   }
 }
 
-TEST(DevantechOpen, TheCourseTranslatorOpenedAsUsbIssTimesOutSayingSo) {
+TEST(DevantechOpen, TheCheckedDialectOpenedAsUsbIssTimesOutPointingToIdentify) {
   Emulated e("checked");
   const auto iss = make_codec("usb-iss");
   try {
@@ -297,7 +297,7 @@ TEST(DevantechOpen, TheCourseTranslatorOpenedAsUsbIssTimesOutSayingSo) {
     FAIL() << "no throw";
   } catch (const TimeoutError& err) {
     EXPECT_THAT(err.what(), HasSubstr("no answer to ISS_VERSION (5A 01)"));
-    EXPECT_THAT(err.what(), HasSubstr("--dialect checked"));
+    EXPECT_THAT(err.what(), HasSubstr("identify` tries every known dialect"));
   }
 }
 

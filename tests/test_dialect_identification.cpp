@@ -117,7 +117,7 @@ TEST_P(IdentifyOnSimulatedBench, FindsTheDialectOfTheBenchAndWritesNoModule) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryDialect, IdentifyOnSimulatedBench, ::testing::ValuesIn(all_dialects()),
-                         [](const auto& info) { return "dialect" + std::to_string(info.index); });
+                         [](const ::testing::TestParamInfo<std::string>& p) { return "dialect" + std::to_string(p.index); });
 
 TEST(IdentifyDialects, APeerAnsweringGarbageIsNoDialectAndItsBytesAreShown) {
   GarbagePeer peer;

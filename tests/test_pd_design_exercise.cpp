@@ -3,10 +3,13 @@
 // error a spec that cannot be met gives.
 #include "dofbox/protocols/pd_design_exercise.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include "dofbox/analysis/pd_design.hpp"
 #include "dofbox/protocols/step_response_exercise.hpp"
@@ -14,6 +17,7 @@
 #include "results_test_support.hpp"
 
 using namespace dofbox;
+using ::testing::HasSubstr;
 
 namespace {
 
@@ -100,7 +104,8 @@ TEST(PdDesignExercise, PlausibilityPassesOnTheDesignAndTripsOnABadOne) {
   }
   EXPECT_EQ(failed, (std::vector<std::string>{"efficiency", "predicted_bandwidth_hz", "predicted_overshoot_pct",
                                               "predicted_phase_margin_deg", "stable",
-                                              "predicted_friction_deadband_counts", "verify_small_bandwidth_hz"}));
+                                              "predicted_friction_deadband_counts", "verify_sweep_bandwidth_hz",
+                                              "verify_small_bandwidth_hz"}));
 
   test::TempDir dir("ex05-bad");
   ResultFolder folder(dir.path(), "ex05_pd_design", true);
@@ -112,4 +117,29 @@ TEST(PdDesignExercise, PlausibilityPassesOnTheDesignAndTripsOnABadOne) {
   const auto summary = read_summary_json(folder.summary_path());
   EXPECT_EQ(summary["status"], "suspect");
   EXPECT_EQ(summary["results"]["plant_numerator"]["unit"], "counts_per_pwm_s");
+}
+
+// The spec's bandwidth is a -3 dB: the sine sweep measures it on the bit-exact firmware
+// (the module without dry friction and backlash) close to the linear prediction, the
+// full module's friction and backlash read lower, and the printout names the spec's
+// definition and gives a verdict.
+TEST(PdDesignExercise, TheSweepMeasuresTheSpecsMinus3dBOnTheFirmwareWithAVerdict) {
+  std::ostringstream out;
+  const PdDesignRun run = run_pd_design(out, numbered_steps(out), PdDesignProtocol{}, {0.8, "test"});
+  const double predicted = run.design.prediction.bandwidth_Hz;
+  EXPECT_NEAR(run.sweep.bandwidth_Hz, predicted, kVerifySweepTolerance * predicted);
+  EXPECT_EQ(run.sweep.max_saturated_fraction, 0.0);
+  EXPECT_GT(run.sweep.peak_gain, 0.9);  // well below the bandwidth the loop follows the sine
+  EXPECT_LT(run.sweep_full_module.bandwidth_Hz, run.sweep.bandwidth_Hz);
+  // The sweep's first points: gain near 1, lag small (an independent reading of the
+  // closed loop far below its bandwidth: |T| = 1 - O((f/fb)^2)).
+  ASSERT_FALSE(run.sweep.points.empty());
+  EXPECT_NEAR(run.sweep.points.front().gain, 1.0, 0.05);
+  EXPECT_LT(std::abs(run.sweep.points.front().phase_deg), 15.0);
+  const std::string text = out.str();
+  EXPECT_THAT(text, HasSubstr("the spec's bandwidth (-3 dB of the closed loop): "));
+  EXPECT_THAT(text, HasSubstr("not the spec's -3 dB"));
+  EXPECT_THAT(text, HasSubstr("quantisation makes it slower"));
+  EXPECT_THAT(text, HasSubstr(fmt::format("the spec's bandwidth (-3 dB) on the firmware: {:.2f} Hz, spec >= 15 Hz: {}",
+                                          run.sweep.bandwidth_Hz, run.sweep.bandwidth_Hz >= 15.0 ? "met" : "NOT met")));
 }
