@@ -130,6 +130,15 @@ PdDesignRun run_pd_design(std::ostream& out, const std::function<void(const std:
   sweep_line("the full nominal module", run.sweep_full_module);
   fmt::print(out, "  the spec's bandwidth (-3 dB) on the firmware: {:.2f} Hz, spec >= {:g} Hz: {}\n", run.sweep.bandwidth_Hz,
              spec.bandwidth_Hz, run.sweep.bandwidth_Hz >= spec.bandwidth_Hz ? "met" : "NOT met");
+  if (run.sweep.bandwidth_Hz < spec.bandwidth_Hz) {
+    // Not a failed check of the numbers (the result line counts those): the design's
+    // reserve for quantisation is smaller than what the encoder and the integer PD lose.
+    fmt::print(out,
+               "  -> these gains miss the spec on the firmware: the design's quantisation reserve (--margin {:.2f}) is "
+               "smaller than what the firmware loses; a larger --margin designs for more. A finding about the design "
+               "for your discussion, not a failed plausibility check.\n",
+               margin);
+  }
   fmt::print(out,
              "  (with dry friction and backlash a +/-{}-count sine loses amplitude in the dead band at every "
              "reversal: the full module reads lower, as its small step does; a larger amplitude clamps the PWM "
