@@ -152,7 +152,8 @@ double walk_with_pd(double floor_friction, double* max_normal_N) {
   RobotWorld world(robot, module, options);
   const mjModel& m = world.model();
   for (int g = 0; g < m.ngeom; ++g) {
-    if (floor_friction == 0) {
+    const bool collides = m.geom_contype[g] != 0 || m.geom_conaffinity[g] != 0;  // not a draw-only geom
+    if (floor_friction == 0 && collides) {
       EXPECT_EQ(m.geom_condim[g], 1) << "geom " << g;
     }
   }

@@ -24,7 +24,7 @@ std::string refusal(const char* reg, const std::string& text, bool raw = false) 
 TEST(RegisterValues, SiValuesTakeTheRegistersUnitOrItsAcceptedAlternative) {
   EXPECT_NEAR(parse_si_value(map().at("position_setpoint"), "30deg"), 0.5235988, 1e-6);
   EXPECT_NEAR(parse_si_value(map().at("position_setpoint"), "0.5 rad"), 0.5, 1e-12);
-  EXPECT_NEAR(parse_si_value(map().at("watchdog_ms"), "250ms"), 0.25, 1e-12);
+  EXPECT_NEAR(parse_si_value(map().at("watchdog_timeout"), "250ms"), 0.25, 1e-12);
   EXPECT_EQ(checked_raw(map().at("position_setpoint"), "30deg", false), 256);
   EXPECT_EQ(checked_raw(map().at("KP"), "0x20", true), 32);
 }
