@@ -95,7 +95,7 @@ dofbox_component(lab
   SOURCES bench_connection.cpp bench_operator.cpp bus_trace.cpp exercise.cpp gait_run_log.cpp gait_run_record.cpp
           gait_streaming.cpp position_moves.cpp
           protocol_context.cpp simulated_operator.cpp exercise_video.cpp exercise_view.cpp robot_wait_clock.cpp
-          upstream_input.cpp keep_alive.cpp register_values.cpp
+          upstream_input.cpp keep_alive.cpp register_values.cpp module_limits.cpp
   PUBLIC dofbox::bus dofbox::results dofbox::robot CLI11::CLI11
   PRIVATE dofbox::sim_robot)
 

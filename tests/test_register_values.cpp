@@ -33,7 +33,9 @@ TEST(RegisterValues, RefusalsNameTheRegisterTheValueAndTheLimits) {
   EXPECT_THAT(refusal("KP", "40000"), HasSubstr("KP: 40000 (40000) is outside the register's limits [0, 32767]; nothing sent"));
   EXPECT_THAT(refusal("position_setpoint", "100deg"), HasSubstr("[-90, 90] deg (raw -768..768)"));
   EXPECT_THAT(refusal("position_setpoint", "3 m"), HasSubstr("unknown unit 'm' (the register is in rad; deg is accepted)"));
-  EXPECT_THAT(refusal("KP", "nan"), HasSubstr("KP: 'nan' is not a number"));
+  EXPECT_THAT(refusal("KP", "nan"), HasSubstr("KP: 'nan' is not finite"));
+  EXPECT_THAT(refusal("KP", "0x20"), HasSubstr("KP: '0x20' is hexadecimal"));
+  EXPECT_THAT(refusal("watchdog_ms", "250 ms x"), HasSubstr("unknown unit 'ms x'"));
   EXPECT_THAT(refusal("KP", "12x", true), HasSubstr("KP: --raw '12x' is not an integer"));
   EXPECT_THAT(refusal("encoder_position", "0"), HasSubstr("register encoder_position is read-only"));
 }

@@ -31,9 +31,10 @@
 #include "dofbox/bus/i2c_address.hpp"
 #include "dofbox/bus/i2c_dev_transport.hpp"
 #include "dofbox/base/errors.hpp"
-#include "dofbox/base/strict_number.hpp"
 #include "dofbox/base/version.hpp"
 #include "dofbox/lab/cli_checks.hpp"
+#include "dofbox/lab/module_limits.hpp"
+#include "dofbox/lab/register_values.hpp"
 #include "dofbox/module/fixed_point_pid.hpp"
 #include "dofbox/base/interrupt.hpp"
 #include "dofbox/bus/module_bus.hpp"
@@ -64,78 +65,6 @@ struct GlobalOptions {
 };
 constexpr double kDefaultWatchdogMs = 500.0;
 
-
-/// "30deg", "0.5 rad", "-20", "250ms", "100mA": the SI value for register `r`.
-double parse_si_value(const RegisterInfo& r, const std::string& text) {
-  // The number before the unit; a text that is no number at all (hex among them) is
-  // refused with the whole text's reason.
-  const StrictNumber whole = parse_strict_number(text);
-  const std::size_t used = whole.ok() ? text.size() : decimal_number_length(text);
-  const bool hex = text.find_first_of("xX") != std::string::npos && text.find_first_of("xX") <= 2;
-  const StrictNumber parsed = whole.ok() || used == 0 || hex ? whole : parse_strict_number(text.substr(0, used));
-  if (!parsed.ok()) throw RangeError(fmt::format("{}: '{}' is {}", r.name, text, parsed.problem));
-  const double number = parsed.value;
-  std::string unit = text.substr(used);
-  while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
-  if (unit.empty() || unit == r.unit) return number;
-  if (r.unit == "rad" && (unit == "deg" || unit == "°")) return number / kDegPerRad;
-  if (r.unit == "rad/s" && unit == "deg/s") return number / kDegPerRad;
-  if (r.unit == "s" && unit == "ms") return number / 1000.0;
-  if (r.unit == "A" && unit == "mA") return number / 1000.0;
-  throw RangeError(fmt::format("{}: unknown unit '{}' (the register is in {}{})", r.name, unit,
-                               r.unit.empty() ? "plain numbers" : r.unit,
-                               r.unit == "rad" ? "; deg is accepted" : ""));
-}
-
-std::string si_text(const RegisterInfo& r, double si) {
-  if (r.unit.empty()) return fmt::format("{:.6g}", si);
-  std::string s = fmt::format("{:.6g} {}", si, r.unit);
-  if (r.unit == "rad") s += fmt::format(" = {:.4g} deg", si * kDegPerRad);
-  if (r.unit == "rad/s") s += fmt::format(" = {:.4g} deg/s", si * kDegPerRad);
-  return s;
-}
-
-/// "raw 256 = 0.523599 rad = 30 deg" / "raw 219 (0xDB)".
-std::string value_text(const RegisterInfo& r, std::int64_t raw) {
-  if (r.unit.empty() && r.scale == 1.0) return fmt::format("raw {} (0x{:X})", raw, static_cast<std::uint64_t>(raw) & 0xFFFF);
-  return fmt::format("raw {} = {}", raw, si_text(r, r.to_si(raw)));
-}
-
-/// Limits of a register in the user's units, for error messages.
-std::string limits_text(const RegisterInfo& r) {
-  if (r.unit == "rad") {
-    return fmt::format("[{:.4g}, {:.4g}] deg (raw {}..{})", r.to_si(r.min) * kDegPerRad, r.to_si(r.max) * kDegPerRad,
-                       r.min, r.max);
-  }
-  if (r.unit.empty() && r.scale == 1.0) return fmt::format("[{}, {}]", r.min, r.max);
-  return fmt::format("[{:.6g}, {:.6g}] {} (raw {}..{})", r.to_si(r.min), r.to_si(r.max), r.unit, r.min, r.max);
-}
-
-/// The raw value of a user value, checked against the register map; throws RangeError
-/// (nothing is sent) with the limit in the message.
-std::int64_t checked_raw(const RegisterInfo& r, const std::string& text, bool raw_input) {
-  if (!r.writable()) throw RangeError(fmt::format("register {} is read-only", r.name));
-  double raw = 0.0;
-  std::string shown = text;
-  if (raw_input) {
-    std::size_t used = 0;
-    try {
-      raw = static_cast<double>(std::stoll(text, &used, 0));
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size()) throw RangeError(fmt::format("{}: --raw '{}' is not an integer", r.name, text));
-  } else {
-    const double si = parse_si_value(r, text);
-    raw = std::round(si / r.scale);
-    shown = fmt::format("{} ({})", text, si_text(r, si));
-  }
-  if (!(raw >= static_cast<double>(r.min) && raw <= static_cast<double>(r.max))) {
-    throw RangeError(fmt::format("{}: {} is outside the register's limits {}; nothing sent", r.name, shown,
-                                 limits_text(r)));
-  }
-  return static_cast<std::int64_t>(raw);
-}
 
 /// One connected bench, plus what the safety paths need to know.
 class Session {
@@ -236,21 +165,7 @@ int cmd_get(Session& s, std::uint8_t a, const std::string& name) {
 int cmd_set(Session& s, std::uint8_t a, const RegisterInfo& r, std::int64_t raw) {
   s.touched(a);
   // The module's own limits, tighter than the register's.
-  if (r.name == "position_setpoint") {
-    const auto lo = s.bus().get_raw(a, "position_min");
-    const auto hi = s.bus().get_raw(a, "position_max");
-    if (raw < lo || raw > hi) {
-      throw RangeError(fmt::format("position_setpoint: {:.4g} deg is outside the module's position_min/max "
-                                   "[{:.4g}, {:.4g}] deg; nothing sent", r.to_si(raw) * kDegPerRad,
-                                   r.to_si(lo) * kDegPerRad, r.to_si(hi) * kDegPerRad));
-    }
-  }
-  if (r.name == "pwm_setpoint") {
-    const auto limit = s.bus().get_raw(a, "pwm_limit");
-    if (std::abs(raw) > limit) {
-      throw RangeError(fmt::format("pwm_setpoint: {} is beyond the module's pwm_limit of {}; nothing sent", raw, limit));
-    }
-  }
+  if (auto refusal = module_limit_refusal(s.bus(), a, r, raw, "the module")) throw RangeError(*refusal);
   if (r.name == "mode" && raw != 0) s.arm_watchdog(a, true);
   s.bus().set_raw(a, r.name, raw);
   std::string line = fmt::format("module 0x{:02X} {} <- {}", a, r.name, value_text(r, raw));

@@ -15,6 +15,7 @@
 #include "dofbox/bus/module_commands.hpp"
 #include "dofbox/lab/bench_connection.hpp"
 #include "dofbox/lab/bus_trace.hpp"
+#include "dofbox/lab/module_limits.hpp"
 #include "dofbox/lab/register_values.hpp"
 #include "dofbox/protocols/step_response_exercise.hpp"
 #include "dofbox/sim/simulated_bench.hpp"
@@ -142,24 +143,9 @@ void DashboardBench::arm_watchdog(std::uint8_t a) {
 
 void DashboardBench::check_module_limits(std::uint8_t a, const RegisterInfo& r, std::int64_t raw,
                                          std::optional<std::int64_t> id) {
-  ModuleBus& bus = bench_.bus();
   // The module's own limits, tighter than the register's (as `dofbox set`).
-  if (r.name == "position_setpoint") {
-    const auto lo = bus.get_raw(a, "position_min");
-    const auto hi = bus.get_raw(a, "position_max");
-    if (raw < lo || raw > hi) {
-      throw RefusedRequest(id, fmt::format("position_setpoint: {:.4g} deg is outside module {}'s position_min/max "
-                                           "[{:.4g}, {:.4g}] deg; nothing sent", r.to_si(raw) * kDegPerRad,
-                                           module_key(a), r.to_si(lo) * kDegPerRad, r.to_si(hi) * kDegPerRad));
-    }
-  }
-  if (r.name == "pwm_setpoint") {
-    const auto limit = bus.get_raw(a, "pwm_limit");
-    if (std::abs(raw) > limit) {
-      throw RefusedRequest(id, fmt::format("pwm_setpoint: {} is beyond module {}'s pwm_limit of {}; nothing sent", raw,
-                                           module_key(a), limit));
-    }
-  }
+  const auto refusal = module_limit_refusal(bench_.bus(), a, r, raw, fmt::format("module {}", module_key(a)));
+  if (refusal) throw RefusedRequest(id, *refusal);
 }
 
 std::string DashboardBench::set_register(const SetRegisterRequest& set) {

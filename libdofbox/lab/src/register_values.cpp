@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "dofbox/base/errors.hpp"
+#include "dofbox/base/strict_number.hpp"
 
 namespace dofbox {
 
@@ -15,16 +16,14 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 }  // namespace
 
 double parse_si_value(const RegisterInfo& r, const std::string& text) {
-  std::size_t used = 0;
-  double number = 0.0;
-  try {
-    number = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || !std::isfinite(number)) {
-    throw RangeError(fmt::format("{}: '{}' is not a number", r.name, text));
-  }
+  // The number before the unit; a text that is no number at all (hex among them) is
+  // refused with the whole text's reason.
+  const StrictNumber whole = parse_strict_number(text);
+  const std::size_t used = whole.ok() ? text.size() : decimal_number_length(text);
+  const bool hex = text.find_first_of("xX") != std::string::npos && text.find_first_of("xX") <= 2;
+  const StrictNumber parsed = whole.ok() || used == 0 || hex ? whole : parse_strict_number(text.substr(0, used));
+  if (!parsed.ok()) throw RangeError(fmt::format("{}: '{}' is {}", r.name, text, parsed.problem));
+  const double number = parsed.value;
   std::string unit = text.substr(used);
   while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
   if (unit.empty() || unit == r.unit) return number;

@@ -13,7 +13,9 @@ namespace dofbox {
 
 /// The SI value of `text` for register `r`: a number, optionally followed by the
 /// register's unit or an accepted alternative (deg for rad, deg/s for rad/s, ms for s,
-/// mA for A). Throws RangeError naming the register for a non-number or an unknown unit.
+/// mA for A). The number is plain decimal (parse_strict_number: no hex, inf or nan).
+/// Throws RangeError naming the register and the reason for a non-number or an unknown
+/// unit.
 double parse_si_value(const RegisterInfo& r, const std::string& text);
 
 /// "0.523599 rad = 30 deg", "0.25 s", "120".
