@@ -102,12 +102,12 @@ TEST(DashboardBench, ASetpointBeyondTheModulesOwnLimitsIsRefusedAndNothingChange
 TEST(DashboardBench, PositionModeArmsTheWatchdogAndHoldsWhereTheOutputStands) {
   DashboardOnTheSimulatedBench d;
   ModuleBus& bus = d.bench.bus();
-  EXPECT_EQ(bus.get_raw(0x10, "watchdog_ms"), 0);
+  EXPECT_EQ(bus.get_raw(0x10, "watchdog_timeout"), 0);
   bus.set_raw(0x10, "position_setpoint", 300);  // far from where the output stands, in mode off
   const std::string reply = d.run(R"({"type":"set","module":"0x10","register":"mode","value":"position"})");
   EXPECT_THAT(reply, HasSubstr("mode <- position (3), holding where it stands"));
   EXPECT_THAT(reply, HasSubstr("read back position (3)"));
-  EXPECT_EQ(bus.get_raw(0x10, "watchdog_ms"), 500);
+  EXPECT_EQ(bus.get_raw(0x10, "watchdog_timeout"), 500);
   EXPECT_NEAR(static_cast<double>(bus.get_raw(0x10, "position_setpoint")),
               static_cast<double>(bus.get_raw(0x10, "encoder_position")), 2.0);
 }
@@ -119,7 +119,7 @@ TEST(DashboardBench, PwmModeStartsFromAZeroSetpoint) {
   EXPECT_THAT(d.run(R"({"type":"set","module":"0x11","register":"mode","value":"pwm"})"),
               HasSubstr("mode <- pwm (1), from a zero setpoint"));
   EXPECT_EQ(bus.get_raw(0x11, "pwm_setpoint"), 0);
-  EXPECT_EQ(bus.get_raw(0x11, "watchdog_ms"), 500);
+  EXPECT_EQ(bus.get_raw(0x11, "watchdog_timeout"), 500);
 }
 
 TEST(DashboardBench, AStepIsMeasuredAndDrawnWithTheModelsPrediction) {
@@ -144,7 +144,7 @@ TEST(DashboardBench, AStepIsMeasuredAndDrawnWithTheModelsPrediction) {
   EXPECT_NEAR(r["target_deg"].get<double>() - r["start_deg"].get<double>(), 10.0, 1.0);
   EXPECT_NEAR(r["position_deg"].back().get<double>(), r["target_deg"].get<double>(), 0.5);
   EXPECT_THAT(r["model"].get<std::string>(), HasSubstr("nominal module"));
-  EXPECT_EQ(d.bench.bus().get_raw(0x10, "watchdog_ms"), 500);
+  EXPECT_EQ(d.bench.bus().get_raw(0x10, "watchdog_timeout"), 500);
 }
 
 TEST(DashboardBench, AStepBeyondTheModulesLimitsIsRefusedBeforeAnythingMoves) {

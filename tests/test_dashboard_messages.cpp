@@ -53,8 +53,8 @@ TEST(DashboardMessages, AnUnknownRegisterIsRefusedListingTheKnownOnes) {
 }
 
 TEST(DashboardMessages, RegistersThePageDoesNotWriteAreRefusedByName) {
-  EXPECT_THAT(refusal(R"({"type":"set","module":"0x10","register":"watchdog_ms","value":"0"})"),
-              HasSubstr("register watchdog_ms is not written from the dashboard"));
+  EXPECT_THAT(refusal(R"({"type":"set","module":"0x10","register":"watchdog_timeout","value":"0"})"),
+              HasSubstr("register watchdog_timeout is not written from the dashboard"));
   EXPECT_THAT(refusal(R"({"type":"set","module":"0x10","register":"encoder_position","value":"0"})"),
               HasSubstr("register encoder_position is not written from the dashboard"));
 }

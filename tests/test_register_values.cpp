@@ -24,7 +24,7 @@ std::string refusal(const char* reg, const std::string& text, bool raw = false) 
 TEST(RegisterValues, SiValuesTakeTheRegistersUnitOrItsAcceptedAlternative) {
   EXPECT_NEAR(parse_si_value(map().at("position_setpoint"), "30deg"), 0.5235988, 1e-6);
   EXPECT_NEAR(parse_si_value(map().at("position_setpoint"), "0.5 rad"), 0.5, 1e-12);
-  EXPECT_NEAR(parse_si_value(map().at("watchdog_ms"), "250ms"), 0.25, 1e-12);
+  EXPECT_NEAR(parse_si_value(map().at("watchdog_timeout"), "250ms"), 0.25, 1e-12);
   EXPECT_EQ(checked_raw(map().at("position_setpoint"), "30deg", false), 256);
   EXPECT_EQ(checked_raw(map().at("KP"), "0x20", true), 32);
 }
@@ -35,7 +35,7 @@ TEST(RegisterValues, RefusalsNameTheRegisterTheValueAndTheLimits) {
   EXPECT_THAT(refusal("position_setpoint", "3 m"), HasSubstr("unknown unit 'm' (the register is in rad; deg is accepted)"));
   EXPECT_THAT(refusal("KP", "nan"), HasSubstr("KP: 'nan' is not finite"));
   EXPECT_THAT(refusal("KP", "0x20"), HasSubstr("KP: '0x20' is hexadecimal"));
-  EXPECT_THAT(refusal("watchdog_ms", "250 ms x"), HasSubstr("unknown unit 'ms x'"));
+  EXPECT_THAT(refusal("watchdog_timeout", "250 ms x"), HasSubstr("unknown unit 'ms x'"));
   EXPECT_THAT(refusal("KP", "12x", true), HasSubstr("KP: --raw '12x' is not an integer"));
   EXPECT_THAT(refusal("encoder_position", "0"), HasSubstr("register encoder_position is read-only"));
 }

@@ -244,7 +244,7 @@ def full_check(url, ex05_summary, screenshot):
             fail(f"an unknown unit: {line}")
         for request, wanted in [
             ({"type": "set", "module": module, "register": "Kp_gain", "value": "3"}, "Kp_gain"),
-            ({"type": "set", "module": module, "register": "watchdog_ms", "value": "0"}, "not written from the dashboard"),
+            ({"type": "set", "module": module, "register": "watchdog_timeout", "value": "0"}, "not written from the dashboard"),
             ({"type": "set", "module": "0x33", "register": "KP", "value": "3"}, "not on this bus"),
             ({"type": "step", "module": module, "size": "0deg", "duration": "0.4"}, "step size"),
         ]:

@@ -137,8 +137,8 @@ void DashboardBench::publish_samples() {
 }
 
 void DashboardBench::arm_watchdog(std::uint8_t a) {
-  const RegisterInfo& w = bench_.bus().map().at("watchdog_ms");
-  bench_.bus().set_raw(a, "watchdog_ms", w.from_si(options_.watchdog_ms / 1000.0));
+  const RegisterInfo& w = bench_.bus().map().at("watchdog_timeout");
+  bench_.bus().set_raw(a, "watchdog_timeout", w.from_si(options_.watchdog_ms / 1000.0));
 }
 
 void DashboardBench::check_module_limits(std::uint8_t a, const RegisterInfo& r, std::int64_t raw,
@@ -229,7 +229,7 @@ std::string DashboardBench::registers_message(std::optional<std::uint8_t> only) 
     const RegisterInfo& sp = bus.map().at("position_setpoint");
     m["position_setpoint_deg"] = sp.to_si(bus.get_raw(a, "position_setpoint")) * kDegPerRad;
     m["speed_setpoint_deg_per_s"] = bus.map().at("speed_setpoint").to_si(bus.get_raw(a, "speed_setpoint")) * kDegPerRad;
-    m["watchdog_ms"] = bus.get_raw(a, "watchdog_ms");
+    m["watchdog_ms"] = bus.get_raw(a, "watchdog_timeout");
     m["mode_name"] = mode_name(m["mode"].get<std::int64_t>());
     modes_[i] = m["mode"].get<std::int64_t>();
     modules[module_key(a)] = m;
