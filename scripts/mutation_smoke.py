@@ -42,6 +42,8 @@ def load_mutants(path):
         for key in ("name", "why", "file", "find", "replace", "gtest"):
             if not isinstance(m.get(key), str) or not m[key]:
                 raise ListError(f"{path}: mutant {i} ({m.get('name', '?')}): '{key}' missing or empty")
+        if not isinstance(m.get("targets", []), list):
+            raise ListError(f"{path}: mutant {i} ({m['name']}): 'targets' must be a list of build targets")
     return mutants
 
 
@@ -63,13 +65,21 @@ def run(cmd, log, **kwargs):
         return subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, **kwargs).returncode
 
 
-def build(src, jobs, log):
+def build(src, jobs, log, targets=("dofbox_tests",)):
     if not (src / "build" / "CMakeCache.txt").exists():
         generator = ["-G", "Ninja"] if shutil.which("ninja") else []
         if run(["cmake", "-S", str(src), "-B", str(src / "build"), *generator, "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
                 "-DDOFBOX_BUILD_BENCH=OFF"], log) != 0:
             return False
-    return run(["cmake", "--build", str(src / "build"), "-j", str(jobs), "--target", "dofbox_tests"], log) == 0
+    return run(["cmake", "--build", str(src / "build"), "-j", str(jobs), "--target", *targets], log) == 0
+
+
+def targets_of(mutants):
+    """dofbox_tests and the programs the mutants' tests run (their `targets`)."""
+    names = ["dofbox_tests"]
+    for m in mutants:
+        names += [t for t in m.get("targets", []) if t not in names]
+    return names
 
 
 def failed_tests(src, mutant, log):
@@ -117,7 +127,8 @@ def main(argv):
         print(f"{PROG}: {len(mutants)} mutants; scratch tree {src}")
         copy_tree(src)  # over an earlier scratch tree: unchanged files keep their times
         t0 = time.monotonic()
-        if not build(src, args.jobs, logs / "build-baseline.log"):
+        targets = targets_of(mutants)
+        if not build(src, args.jobs, logs / "build-baseline.log", targets):
             raise ListError(f"the unmutated copy does not build: {logs / 'build-baseline.log'}")
         for m in mutants:
             before = failed_tests(src, m, logs / f"baseline-{m['name'].replace(' ', '_')}.log")
@@ -136,7 +147,7 @@ def main(argv):
             t = time.monotonic()
             try:
                 path.write_text(original.replace(m["find"], m["replace"]))
-                if not build(src, args.jobs, logs / f"build-{slug}.log"):
+                if not build(src, args.jobs, logs / f"build-{slug}.log", targets_of([m])):
                     raise ListError(f"mutant '{m['name']}' does not compile: {logs / f'build-{slug}.log'}")
                 killed_by = failed_tests(src, m, logs / f"tests-{slug}.log")
             finally:
@@ -149,7 +160,7 @@ def main(argv):
             else:
                 print(f"SURVIVED  {m['name']:<26} {seconds:5.0f} s  ({m['why']}; tests {m['gtest']})")
                 survivors.append(m["name"])
-        build(src, args.jobs, logs / "build-restored.log")
+        build(src, args.jobs, logs / "build-restored.log", targets)
         print(f"{len(mutants) - len(survivors)} of {len(mutants)} mutants killed in {time.monotonic() - t0:.0f} s")
         if not args.keep and args.work is None:
             shutil.rmtree(work)
