@@ -48,7 +48,7 @@ def load_mutants(path):
 
 
 def copy_tree(dest):
-    """The tracked files of the working tree, as they are now, into dest."""
+    """The tracked files of the working tree, as they are now, into dest (changed ones only)."""
     files = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z"], check=True,
                            capture_output=True).stdout.decode().split("\0")
     for name in filter(None, files):
@@ -56,8 +56,12 @@ def copy_tree(dest):
         if not src.is_file():
             continue  # deleted in the working tree
         target = dest / name
+        data = src.read_bytes()
+        if target.is_file() and target.read_bytes() == data:
+            continue  # unchanged: its objects stay up to date
         target.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(src, target)
+        target.write_bytes(data)  # written now, so newer than any object built from the old text
+        shutil.copymode(src, target)
 
 
 def run(cmd, log, **kwargs):
@@ -125,7 +129,7 @@ def main(argv):
         logs = work / "logs"
         logs.mkdir(parents=True, exist_ok=True)
         print(f"{PROG}: {len(mutants)} mutants; scratch tree {src}")
-        copy_tree(src)  # over an earlier scratch tree: unchanged files keep their times
+        copy_tree(src)  # over an earlier scratch tree: only changed files are rewritten
         t0 = time.monotonic()
         targets = targets_of(mutants)
         if not build(src, args.jobs, logs / "build-baseline.log", targets):
