@@ -81,6 +81,11 @@ TEST(EfficiencyExercise, SimulatedBenchRecoversTheModulesEfficiencyAndFriction) 
   EXPECT_EQ(summary["results"]["load_amplitude_Nm"]["value"].size(), 2u);
   // One row per sample: up and down at two loads, 20 ms apart over +/-40 deg at 0.3 rad/s.
   EXPECT_GT(test::read_lines(folder.csv_path()).size(), 2 * 2 * 100u);
+  // The columns in SI with the unit in the name: what the plot scripts and a student's
+  // spreadsheet read (docs/results.md).
+  EXPECT_EQ(test::read_lines(folder.csv_path()).front(),
+            "load_amplitude_Nm,time_s,output_angle_rad,motor_current_A,direction,output_torque_Nm,motor_torque_Nm,"
+            "efficiency");
 }
 
 TEST(EfficiencyExercise, HandoutRunRecoversTheTruthWithinItsStatedUncertaintyAndIsPlausible) {

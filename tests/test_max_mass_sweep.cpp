@@ -204,6 +204,10 @@ TEST(MaxMassSweep, SimulatedSweepIsMonotoneAndWithinItsBindingBound) {
   EXPECT_GT(r.trials[0].contact_force_mean_N, 0.5) << "the robot pushes it";
   EXPECT_GT(r.trials[0].robot_displacement_m, 0.03) << "and walks";
   EXPECT_FALSE(r.trials[1].moved) << r.trials[1].mean_speed_m_s;
+  // The criterion, trial by trial: moved exactly when the mean speed reaches the minimum.
+  for (const MassTrial& t : r.trials) {
+    EXPECT_EQ(t.moved, t.mean_speed_m_s >= p.min_speed_m_s) << t.mass_kg << " kg: " << t.mean_speed_m_s << " m/s";
+  }
   EXPECT_TRUE(r.monotone);
   EXPECT_TRUE(r.robot_advanced);
   EXPECT_EQ(r.bounds.binding, "traction");
