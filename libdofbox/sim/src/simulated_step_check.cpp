@@ -13,13 +13,16 @@
 
 namespace dofbox {
 
-FirmwareStepRun run_firmware_step(const ModuleParameters& nominal, double load_inertia_kg_m2, const PidGains& gains,
-                                  int amplitude_counts, double duration_s) {
-  if (amplitude_counts < -768 || amplitude_counts > 768)
-    throw RangeError(fmt::format("step of {} counts: outside the +/-768 counts (+/-90 deg) range", amplitude_counts));
+namespace {
+
+SimulatedModuleOptions nominal_module() {
   SimulatedModuleOptions options;
   options.vary_parameters = false;
-  SimulatedModule module(nominal, 1, ModuleLoad::inertia(load_inertia_kg_m2), options);
+  return options;
+}
+
+// Position mode with `gains`, at rest at 0: where every check starts.
+void program_position_loop(SimulatedModule& module, const PidGains& gains) {
   Firmware& fw = module.firmware();
   fw.write("KP", gains.KP);
   fw.write("KpDivPos", gains.KpDivPos);
@@ -29,6 +32,17 @@ FirmwareStepRun run_firmware_step(const ModuleParameters& nominal, double load_i
   fw.write("position_setpoint", 0);
   fw.write("mode", static_cast<std::int64_t>(ControlMode::position));
   module.run_ticks(20);
+}
+
+}  // namespace
+
+FirmwareStepRun run_firmware_step(const ModuleParameters& nominal, double load_inertia_kg_m2, const PidGains& gains,
+                                  int amplitude_counts, double duration_s) {
+  if (amplitude_counts < -768 || amplitude_counts > 768)
+    throw RangeError(fmt::format("step of {} counts: outside the +/-768 counts (+/-90 deg) range", amplitude_counts));
+  SimulatedModule module(nominal, 1, ModuleLoad::inertia(load_inertia_kg_m2), nominal_module());
+  program_position_loop(module, gains);
+  Firmware& fw = module.firmware();
   fw.write("position_setpoint", amplitude_counts);
   FirmwareStepRun run;
   const double h = module.tick_period_s();
@@ -45,28 +59,6 @@ FirmwareStepRun run_firmware_step(const ModuleParameters& nominal, double load_i
   return run;
 }
 
-namespace {
-
-SimulatedModuleOptions nominal_module() {
-  SimulatedModuleOptions options;
-  options.vary_parameters = false;
-  return options;
-}
-
-// Position mode with `gains` at rest at 0, as run_firmware_step starts.
-void program_position_loop(SimulatedModule& module, const PidGains& gains) {
-  Firmware& fw = module.firmware();
-  fw.write("KP", gains.KP);
-  fw.write("KpDivPos", gains.KpDivPos);
-  fw.write("KD", gains.KD);
-  fw.write("KdDivPos", gains.KdDivPos);
-  fw.write("KI", 0);
-  fw.write("position_setpoint", 0);
-  fw.write("mode", static_cast<std::int64_t>(ControlMode::position));
-  module.run_ticks(20);
-}
-
-}  // namespace
 
 FirmwareSinePoint run_firmware_sine(const ModuleParameters& nominal, double load_inertia_kg_m2, const PidGains& gains,
                                     int amplitude_counts, double frequency_Hz, int settle_cycles, int measure_cycles) {
